@@ -7,6 +7,7 @@ add_executable(hardSphereTests
     unit/closurePropertiesTest.cpp
     unit/contactTimeTest.cpp
     unit/stepResolverTest.cpp
+    unit/restingContactsTest.cpp
     unit/erosionTest.cpp
     unit/referenceTest.cpp
 )

@@ -17,16 +17,25 @@
 //   - a cap of maxEventsPerBody events per body per step: further events of
 //     a capped body are dropped and counted.
 //
+// Resting contacts (restingSpeed > 0): contacts touching at the start of the
+// step and approaching slower than restingSpeed (what gravity adds in a
+// step) are first resolved together as plastic contacts with Coulomb
+// friction (restingContacts.hpp); the binary collisions of the step follow
+// with the velocities that leaves. A bed at rest then costs a few sweeps
+// instead of an inelastic collapse in every step.
+//
 // The single-pass ("explicit") variant, ordered = false, predicts all
 // contacts once at the start of the step and resolves each at most once,
 // in time order, with no re-prediction.
 #pragma once
 
 #include "closure.hpp"
+#include "restingContacts.hpp"
 #include "sweptGrid.hpp"
 #include "wallContact.hpp"
 
 #include <queue>
+#include <unordered_map>
 
 namespace hardSphere {
 
@@ -38,6 +47,8 @@ struct Body
     Vector angularVelocity = Vector::Zero();
     double radius = 0;
     double mass = 0;
+    long long id = -1;   //!< identity across steps (>= 0), for the warm start
+                         //   of resting contacts; -1: none
 };
 
 //- A body at the end of the step.
@@ -47,6 +58,7 @@ struct BodyOutcome
     Vector velocity = Vector::Zero();
     Vector angularVelocity = Vector::Zero();
     int events = 0;                        //!< collisions it took part in
+    bool changed = false;                  //!< by collisions or resting contacts
 };
 
 //- What the step resolver is asked to do.
@@ -58,6 +70,11 @@ struct StepSettings
     bool ordered = true;
     int maxEventsPerBody = 1000;
     double contactDuration = 0;         //!< TC rule time; 0 switches it off
+
+    //- Contacts approaching slower than this are resting: resolved together
+    //  as plastic contacts before the collisions; 0 switches it off
+    double restingSpeed = 0;
+    int restingSweeps = 200;            //!< most Gauss-Seidel sweeps of them
 
     //- Translations of periodic (cyclic) boundaries: a body also meets the
     //  images of the others shifted by any sum of +-1 of each
@@ -83,6 +100,8 @@ struct StepStatistics
     long elasticByTC = 0;         //!< made elastic by the TC rule
     long overlapBias = 0;         //!< overlapping contacts given a larger e
     long wallOverlaps = 0;        //!< bodies inside a wall at the step's start
+    long restingContacts = 0;     //!< resolved as resting (plastic) contacts
+    int restingSweeps = 0;        //!< most sweeps they needed in a step
     int maxEventsOfOneBody = 0;
     double energyDissipated = 0;  //!< kinetic, translational + rotational
 
@@ -94,6 +113,8 @@ struct StepStatistics
         elasticByTC += s.elasticByTC;
         overlapBias += s.overlapBias;
         wallOverlaps += s.wallOverlaps;
+        restingContacts += s.restingContacts;
+        restingSweeps = std::max(restingSweeps, s.restingSweeps);
         maxEventsOfOneBody = std::max(maxEventsOfOneBody, s.maxEventsOfOneBody);
         energyDissipated += s.energyDissipated;
         return *this;
@@ -105,6 +126,11 @@ class StepResolver
 public:
     //- Relative approach speed below which a contact counts as resting
     static constexpr double restingTolerance = 1e-12;
+
+    //- Resting contacts are solved to this fraction of the resting speed;
+    //  collisions slower than it are not predicted (the overlap they could
+    //  leave, restingSpeed*dt/1000, is cleared in the next steps)
+    static constexpr double restingPrecision = 1e-3;
 
 private:
     //- A predicted contact. partner >= 0: pair with that body;
@@ -146,6 +172,111 @@ private:
     SweptGrid bodyGrid_;
     std::priority_queue<Event, std::vector<Event>, std::greater<Event>> queue_;
     std::vector<Event> singlePass_;
+    std::vector<RestingContact> restingContacts_;
+    double restingFloor_ = 0;
+
+    //- Impulses of the previous step's resting contacts, by the identities
+    //  of their bodies (the partner: a body's id, or -1 - face for a wall),
+    //  the tangential one as seen from the first
+    struct ContactKey
+    {
+        long long first, second;
+        int image;
+        bool operator==(const ContactKey& o) const
+        {
+            return first == o.first && second == o.second && image == o.image;
+        }
+    };
+    struct ContactKeyHash
+    {
+        std::size_t operator()(const ContactKey& k) const
+        {
+            const std::size_t h = std::hash<long long>()(k.first);
+            return h ^ (std::hash<long long>()(k.second) + 0x9e3779b97f4a7c15ULL
+                        + (h << 6) + (h >> 2) + std::size_t(k.image));
+        }
+    };
+    struct Carried
+    {
+        double normalImpulse;
+        Vector tangentImpulse;
+    };
+    std::unordered_map<ContactKey, Carried, ContactKeyHash> carried_;
+    std::vector<long long> ids_;
+    std::vector<int> restingImages_;
+    std::vector<int> restingBegin_;     //!< body i's contacts: [begin_i, begin_i+1)
+
+    //- Is the contact of body i with partner (image k) a resting contact
+    //  (found as one at the start of this step)? Those belong to the resting
+    //  solution: their residual approach, if it did not converge, is not made
+    //  a collision at the start of the step, nor later an approach slower
+    //  than the resting speed that a collision of one of the two gave them
+    //  (the overlap such an approach may leave, at most restingSpeed dt, is
+    //  cleared by the next step's resting solution). A harder knock still
+    //  travels through the contact as a collision, at its time. Pairs only:
+    //  see predictWalls.
+    bool isResting(int i, int partner, int k) const
+    {
+        if (restingBegin_.empty()) return false;
+        for (int m = restingBegin_[i]; m < restingBegin_[i + 1]; ++m)
+        {
+            if (restingContacts_[m].partner == partner && restingImages_[m] == k)
+            {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    //- The key of resting contact c (found with image k), and whether its
+    //  body is the key's first
+    std::pair<ContactKey, bool> keyOf(const RestingContact& c, int k) const
+    {
+        const long long a = ids_[c.body];
+        const long long b = c.wall() ? c.partner : ids_[c.partner];
+        if (c.wall() || a <= b)
+        {
+            return {{a, b, k}, true};
+        }
+        return {{b, a, k}, false};
+    }
+
+    //- Start contacts from the impulses they carried in the previous step
+    //  (normal along today's normal, tangential projected on today's
+    //  tangent plane, within the Coulomb disc)
+    void warmStart()
+    {
+        if (carried_.empty()) return;
+        for (std::size_t m = 0; m < restingContacts_.size(); ++m)
+        {
+            RestingContact& c = restingContacts_[m];
+            if (ids_[c.body] < 0 || (!c.wall() && ids_[c.partner] < 0)) continue;
+            const auto [key, forward] = keyOf(c, restingImages_[m]);
+            const auto found = carried_.find(key);
+            if (found == carried_.end()) continue;
+            c.normalImpulse = found->second.normalImpulse;
+            Vector Jt = (forward ? 1.0 : -1.0)*found->second.tangentImpulse;
+            Jt -= c.normal.dot(Jt)*c.normal;
+            const double limit = c.friction*c.normalImpulse;
+            if (Jt.norm() > limit) Jt *= limit/Jt.norm();
+            c.tangentImpulse = Jt;
+        }
+    }
+
+    //- Keep this step's resting impulses for the next
+    void carry()
+    {
+        carried_.clear();
+        for (std::size_t m = 0; m < restingContacts_.size(); ++m)
+        {
+            const RestingContact& c = restingContacts_[m];
+            if (!(c.normalImpulse > 0)) continue;
+            if (ids_[c.body] < 0 || (!c.wall() && ids_[c.partner] < 0)) continue;
+            const auto [key, forward] = keyOf(c, restingImages_[m]);
+            carried_[key] =
+                {c.normalImpulse, (forward ? 1.0 : -1.0)*c.tangentImpulse};
+        }
+    }
     double dt_ = 0;
     const StepSettings* settings_ = nullptr;
     StepStatistics stats_;
@@ -186,7 +317,16 @@ private:
         const State& b = states_[j];
         const Vector d = positionAt(a, now) - positionAt(b, now) - shifts_[k];
         const Vector G = a.sphere.velocity - b.sphere.velocity;
-        if (resting(d, G, a.sphere.velocity.norm() + b.sphere.velocity.norm()))
+        if (resting(d, G, a.sphere.velocity.norm() + b.sphere.velocity.norm(), restingFloor_))
+        {
+            return;
+        }
+        if
+        (
+            !restingBegin_.empty()
+         && -d.dot(G) <= settings_->restingSpeed*d.norm()
+         && isResting(std::min(i, j), std::max(i, j), k)
+        )
         {
             return;
         }
@@ -202,13 +342,24 @@ private:
     //  involved is resting: round-off of the track (a touching lattice
     //  under gravity gets relative velocities of 1e-16 of its speed), not
     //  an impact. Colliding such contacts would chatter without end.
-    static bool resting(const Vector& d, const Vector& G, double speed)
+    //  Below restingFloor (a speed) too: what the resting contacts left.
+    static bool resting
+    (
+        const Vector& d,
+        const Vector& G,
+        double speed,
+        double restingFloor
+    )
     {
         const double approach = -d.dot(G);      // > 0 when approaching
-        return approach > 0 && approach <= restingTolerance*d.norm()*speed;
+        return approach > 0
+            && approach <= d.norm()*std::max(restingTolerance*speed, restingFloor);
     }
 
     //- Predict body i's earliest wall contact from time now.
+    //  (Walls are never left to the resting solution alone: what it did not
+    //  converge, and every knock towards a wall, is a collision, so that no
+    //  sphere sinks into a wall.)
     void predictWalls(int i, double now)
     {
         if (faces_.empty())
@@ -230,7 +381,8 @@ private:
                 (
                     touch->normal,
                     faces_[f].velocity - a.sphere.velocity,
-                    a.sphere.velocity.norm() + faces_[f].velocity.norm()
+                    a.sphere.velocity.norm() + faces_[f].velocity.norm(),
+                    restingFloor_
                 )
             )
             {
@@ -261,7 +413,7 @@ private:
             }
             bodyGrid_.query(query, [&](int j)
             {
-                if (j != i && (!pairsAbove || j > i))
+                if (j != i && (!pairsAbove || (j > i && !isResting(i, j, k))))
                 {
                     predictPair(i, j, k, now);
                 }
@@ -461,6 +613,111 @@ private:
         singlePass_.clear();
     }
 
+    //- The resting contacts of body i at the start of the step: partners
+    //  of higher index, and walls, within the distance a resting approach
+    //  closes in the step (or overlapping), approaching slower than
+    //  restingSpeed (or separating: the solution may press them too).
+    void findRestingContacts(int i)
+    {
+        const State& a = states_[i];
+        const double speed = settings_->restingSpeed;
+        const double reach = speed*dt_;
+        Box near;
+        near.include(a.position);
+        near.grow(a.sphere.radius + reach);
+
+        // The most approach the solution allows: a gap may close within the
+        // step (a speculative contact, as Box2D's), an overlap is cleared
+        // within the step by a separation never faster than the contact
+        // approached (no energy added)
+        auto target = [&](double depth, double approach)
+        {
+            if (depth < 0) return -depth/dt_;
+            return approach > 0 ? -std::min(depth/dt_, approach) : 0.0;
+        };
+
+        for (int k = 0; k < int(shifts_.size()); ++k)
+        {
+            Box query = near;
+            query.lower -= shifts_[k];
+            query.upper -= shifts_[k];
+            if (k > 0 && !overlaps(query, extent_))
+            {
+                continue;
+            }
+            bodyGrid_.query(query, [&](int j)
+            {
+                if (j <= i) return;
+                const State& b = states_[j];
+                const Vector d = b.position + shifts_[k] - a.position;
+                const double distance = d.norm();
+                const double gap = distance - a.sphere.radius - b.sphere.radius;
+                if (!(distance > 0) || gap > reach) return;
+                const Vector n = d/distance;
+                const double approach = n.dot(a.sphere.velocity - b.sphere.velocity);
+                if (approach > speed) return;      // an impact: a collision
+                RestingContact c;
+                c.body = i;
+                c.partner = j;
+                c.normal = n;
+                c.friction = settings_->pairLaw.friction;
+                c.targetApproach = target(-gap, approach);
+                restingContacts_.push_back(c);
+                restingImages_.push_back(k);
+            });
+        }
+
+        faceGrid_.query(near, [&](int f)
+        {
+            const WallFace& face = faces_[f];
+            if ((a.position - face.centre).dot(face.normal) <= 0) return;
+            const Vector d = closestPointOnFace(face, a.position) - a.position;
+            const double distance = d.norm();
+            const double gap = distance - a.sphere.radius;
+            if (!(distance > 0) || gap > reach) return;
+            const Vector n = d/distance;
+            const double approach = n.dot(a.sphere.velocity - face.velocity);
+            if (approach > speed) return;
+            RestingContact c;
+            c.body = i;
+            c.partner = -f - 1;
+            c.normal = n;
+            c.wallVelocity = face.velocity;
+            c.friction = settings_->wallLaws.at(face.law).friction;
+            c.targetApproach = target(-gap, approach);
+            restingContacts_.push_back(c);
+            restingImages_.push_back(0);
+        });
+    }
+
+    //- Resolve the resting contacts; true when a velocity changed.
+    bool solveResting()
+    {
+        restingContacts_.clear();
+        restingImages_.clear();
+        restingBegin_.assign(states_.size() + 1, 0);
+        for (int i = 0; i < int(states_.size()); ++i)
+        {
+            restingBegin_[i] = restingContacts_.size();
+            findRestingContacts(i);
+        }
+        restingBegin_.back() = restingContacts_.size();
+        warmStart();
+        const RestingSolution solution = solveRestingContacts
+        (
+            restingContacts_,
+            [this](int i) -> Sphere& { return states_[i].sphere; },
+            settings_->rotation,
+            restingFloor_,
+            settings_->restingSweeps
+        );
+        stats_.restingContacts = solution.contacts;
+        stats_.restingSweeps = solution.iterations;
+        stats_.energyDissipated += solution.energyDissipated;
+        carry();
+        return solution.pressed > 0;
+    }
+
     double cellSizeFor(const std::vector<Body>& bodies) const
     {
         double rMax = 0, pathSum = 0;
@@ -538,13 +795,16 @@ public:
             }
         }
 
+        requireNonNegative(settings.restingSpeed, "resting speed");
         dt_ = dt;
         settings_ = &settings;
+        restingFloor_ = restingPrecision*settings.restingSpeed;
         impacts_ = impacts;
         stats_ = StepStatistics();
 
         const int n = bodies.size();
         states_.resize(n);
+        ids_.resize(n);
         for (int i = 0; i < n; ++i)
         {
             const Body& b = bodies[i];
@@ -556,6 +816,7 @@ public:
             checkSphere(s.sphere, "body");
             requireFinite(b.position, "body position");
             s.position = b.position;
+            ids_[i] = b.id;
             s.time = 0;
             s.lastCollision = -1;
             s.count = 0;
@@ -581,6 +842,25 @@ public:
             extent_.include(boxes[i]);
         }
         bodyGrid_.build(cellSizeFor(bodies), boxes);
+
+        restingBegin_.clear();
+        restingContacts_.clear();
+        if (!(settings.restingSpeed > 0))
+        {
+            carried_.clear();
+        }
+        if (settings.restingSpeed > 0 && solveResting())
+        {
+            // New velocities, new swept volumes
+            extent_ = Box();
+            for (int i = 0; i < n; ++i)
+            {
+                boxes[i] = sweptBox(states_[i]);
+                extent_.include(boxes[i]);
+            }
+            bodyGrid_.build(cellSizeFor(bodies), boxes);
+        }
+
         for (int i = 0; i < n; ++i)
         {
             predict(i, 0, true);
@@ -603,6 +883,9 @@ public:
             outcomes[i].velocity = s.sphere.velocity;
             outcomes[i].angularVelocity = s.sphere.angularVelocity;
             outcomes[i].events = s.events;
+            outcomes[i].changed = s.events > 0
+                || s.sphere.velocity != bodies[i].velocity
+                || s.sphere.angularVelocity != bodies[i].angularVelocity;
         }
         settings_ = nullptr;
         impacts_ = nullptr;

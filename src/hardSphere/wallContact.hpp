@@ -160,6 +160,35 @@ inline std::optional<WallTouch> wallContact
     return best;
 }
 
+//- The point of the face polygon (interior, edges, corners) nearest to x.
+inline Vector closestPointOnFace(const WallFace& face, const Vector& x)
+{
+    const double height = (x - face.centre).dot(face.normal);
+    const Vector foot = x - height*face.normal;
+    if (detail::insidePolygon(face, foot))
+    {
+        return foot;
+    }
+    Vector best = face.points.front();
+    double bestDistance = std::numeric_limits<double>::max();
+    const std::size_t n = face.points.size();
+    for (std::size_t k = 0; k < n; ++k)
+    {
+        const Vector& a = face.points[k];
+        const Vector ab = face.points[(k + 1) % n] - a;
+        const double along =
+            std::clamp((x - a).dot(ab)/ab.squaredNorm(), 0.0, 1.0);
+        const Vector p = a + along*ab;
+        const double distance = (x - p).norm();
+        if (distance < bestDistance)
+        {
+            bestDistance = distance;
+            best = p;
+        }
+    }
+    return best;
+}
+
 //- Distance from point x to the face polygon (interior, edges, corners).
 inline double distanceToFace(const WallFace& face, const Vector& x)
 {
@@ -169,17 +198,7 @@ inline double distanceToFace(const WallFace& face, const Vector& x)
     {
         return std::abs(height);
     }
-    double best = std::numeric_limits<double>::max();
-    const std::size_t n = face.points.size();
-    for (std::size_t k = 0; k < n; ++k)
-    {
-        const Vector& a = face.points[k];
-        const Vector ab = face.points[(k + 1) % n] - a;
-        const double along =
-            std::clamp((x - a).dot(ab)/ab.squaredNorm(), 0.0, 1.0);
-        best = std::min(best, (x - (a + along*ab)).norm());
-    }
-    return best;
+    return (x - closestPointOnFace(face, x)).norm();
 }
 
 } // namespace hardSphere

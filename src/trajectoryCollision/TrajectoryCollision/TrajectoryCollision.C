@@ -49,7 +49,7 @@ inline void checkKeywords
 }
 
 //- Number of scalars packed per parcel: x, U, omega, r, m
-static const label nPacked = 11;
+static const label nPacked = 13;
 
 } // End namespace trajectoryCollisionDetail
 } // End namespace Foam
@@ -101,7 +101,8 @@ void Foam::TrajectoryCollision<CloudType>::readCoeffs()
         wordList
         ({
             "e", "mu", "walls", "rotation", "ordered",
-            "maxEventsPerParcel", "contactDuration", "erosion"
+            "maxEventsPerParcel", "contactDuration", "restingSpeed",
+            "erosion"
         }),
         context
     );
@@ -113,6 +114,20 @@ void Foam::TrajectoryCollision<CloudType>::readCoeffs()
         dict.lookupOrDefault<label>("maxEventsPerParcel", 1000);
     settings_.contactDuration =
         dict.lookupOrDefault<scalar>("contactDuration", 1e-7);
+
+    automaticRestingSpeed_ = !dict.found("restingSpeed");
+    if (!automaticRestingSpeed_)
+    {
+        settings_.restingSpeed = dict.get<scalar>("restingSpeed");
+        if (!(settings_.restingSpeed >= 0) || !std::isfinite(settings_.restingSpeed))
+        {
+            FatalIOErrorInFunction(dict)
+                << "restingSpeed = " << settings_.restingSpeed << " in "
+                << context << " must be finite and >= 0 [m/s] (0 switches"
+                << " resting contacts off; leave it out for 2 |g| deltaT)"
+                << exit(FatalIOError);
+        }
+    }
 
     if (settings_.maxEventsPerBody < 1)
     {
@@ -506,8 +521,11 @@ void Foam::TrajectoryCollision<CloudType>::openOutputFile() const
         << nl
         << "# columns 10-15: cumulative pair, wall, capped, tc, bias,"
         << " dissipated" << nl
+        << "# resting: contacts resolved as resting (plastic) contacts in the"
+        << " step; sweeps: sweeps their solution took" << nl
         << "# time pair wall maxEvents capped tc bias dissipated wallOverlaps"
-        << " sumPair sumWall sumCapped sumTc sumBias sumDissipated" << nl;
+        << " sumPair sumWall sumCapped sumTc sumBias sumDissipated"
+        << " resting sweeps" << nl;
 }
 
 
@@ -564,6 +582,8 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
         }
         q[9] = 0.5*p.d();
         q[10] = p.mass();
+        q[11] = p.origProc();
+        q[12] = p.origId();
         ++n;
     }
 
@@ -599,8 +619,20 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
             body.angularVelocity = hardSphere::Vector(b[6], b[7], b[8]);
             body.radius = b[9];
             body.mass = b[10];
+            body.id = (static_cast<long long>(b[11]) << 32)
+                    + static_cast<long long>(b[12]);
             bodies.push_back(body);
         }
+    }
+
+    // Resting contacts: by default those approaching slower than what
+    // gravity (with buoyancy) adds in two steps, 2 |a| dt
+    if (automaticRestingSpeed_)
+    {
+        scalar kick = 0;
+        for (const vector& k : halfKick) kick = max(kick, mag(k));
+        reduce(kick, maxOp<scalar>());
+        settings_.restingSpeed = 4*kick;
     }
 
     std::vector<hardSphere::BodyOutcome> outcomes;
@@ -638,7 +670,7 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
         const hardSphere::BodyOutcome& out = outcomes[i++];
         const vector& kick = halfKick[k++];
         p.torque() = Zero;
-        if (out.events == 0)
+        if (!out.changed)
         {
             p.f() = Zero;
             continue;
@@ -667,6 +699,7 @@ Foam::TrajectoryCollision<CloudType>::TrajectoryCollision
 :
     CollisionModel<CloudType>(dict, owner, typeName),
     settings_(),
+    automaticRestingSpeed_(true),
     wallPatches_(),
     wallLawNames_(),
     resolver_(),
@@ -722,6 +755,21 @@ Foam::TrajectoryCollision<CloudType>::TrajectoryCollision
         Info<< " (contactDuration " << settings_.contactDuration << " s)";
     }
     Info<< nl;
+    Info<< "    trajectory resting contacts: ";
+    if (automaticRestingSpeed_)
+    {
+        Info<< (gravity_ ? "below 2 |g| deltaT (restingSpeed automatic)"
+                         : "off (no gravity; restingSpeed to set one)");
+    }
+    else if (settings_.restingSpeed > 0)
+    {
+        Info<< "below restingSpeed " << settings_.restingSpeed << " m/s";
+    }
+    else
+    {
+        Info<< "off (restingSpeed 0)";
+    }
+    Info<< nl;
     Info<< "    trajectory paths: predicted with "
         << (gravity_ ? "the mean velocity of the step under gravity (U + g dt/2)"
                      : "the velocity at the start of the step") << nl;
@@ -764,6 +812,7 @@ Foam::TrajectoryCollision<CloudType>::TrajectoryCollision
 :
     CollisionModel<CloudType>(cm),
     settings_(cm.settings_),
+    automaticRestingSpeed_(cm.automaticRestingSpeed_),
     wallPatches_(cm.wallPatches_),
     wallLawNames_(cm.wallLawNames_),
     resolver_(cm.resolver_),
@@ -821,7 +870,13 @@ void Foam::TrajectoryCollision<CloudType>::report() const
         << ", TC " << s.elasticByTC
         << ", overlap bias " << s.overlapBias
         << ", dissipated " << s.energyDissipated << " J"
-        << ", wall overlaps " << s.wallOverlaps << nl;
+        << ", wall overlaps " << s.wallOverlaps;
+    if (settings_.restingSpeed > 0)
+    {
+        Info<< ", resting " << s.restingContacts
+            << " (sweeps " << s.restingSweeps << ')';
+    }
+    Info<< nl;
 
     openOutputFile();
     if (outputFilePtr_.valid())
@@ -835,7 +890,8 @@ void Foam::TrajectoryCollision<CloudType>::report() const
             << s.energyDissipated << ' ' << s.wallOverlaps << ' '
             << t.pairCollisions << ' ' << t.wallCollisions << ' '
             << t.cappedEvents << ' ' << t.elasticByTC << ' '
-            << t.overlapBias << ' ' << t.energyDissipated << endl;
+            << t.overlapBias << ' ' << t.energyDissipated << ' '
+            << s.restingContacts << ' ' << s.restingSweeps << endl;
     }
 }
 

@@ -76,6 +76,12 @@ Usage
                             //   within this time of its last collision does
                             //   so elastically (breaks inelastic collapse in
                             //   dense packings)
+        restingSpeed 0.001; // optional [m/s], default 2 |g| deltaT (0
+                            //   without gravity); 0 switches it off: contacts
+                            //   touching at the start of a step and
+                            //   approaching slower are resting contacts,
+                            //   resolved together as plastic contacts with
+                            //   Coulomb friction (beds, piles, hoppers)
         erosion             // optional: erosion from this model's impacts
         {
             patches (elbowWall);      // patch names or regexes (in walls)
@@ -132,8 +138,12 @@ class TrajectoryCollision
 
     // Private data
 
-        //- What the step resolver does: laws, switches, guards
-        hardSphere::StepSettings settings_;
+        //- What the step resolver does: laws, switches, guards (mutable:
+        //  the automatic resting speed is set in every step)
+        mutable hardSphere::StepSettings settings_;
+
+        //- Resting speed 2 |g| deltaT, set in every step (no restingSpeed)?
+        bool automaticRestingSpeed_;
 
         //- Patches handled by this model, with their law index
         List<Pair<label>> wallPatches_;

@@ -1,0 +1,248 @@
+// Resting contacts: the plastic contact solution against the closure's
+// e = 0 limit, conservation, energy, and a settled column under gravity.
+#include "referenceSolver.hpp"
+#include "restingContacts.hpp"
+#include "stepResolver.hpp"
+#include "testSupport.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace hardSphere;
+using namespace hardSphereTest;
+
+namespace {
+
+Sphere makeSphere(Vector u, Vector w, double r = 0.002, double m = 8e-5)
+{
+    Sphere s;
+    s.radius = r;
+    s.mass = m;
+    s.velocity = u;
+    s.angularVelocity = w;
+    return s;
+}
+
+Body bodyOf(Vector x, Vector u, double r, double m)
+{
+    Body b;
+    b.position = x;
+    b.velocity = u;
+    b.radius = r;
+    b.mass = m;
+    return b;
+}
+
+double totalEnergy(const std::vector<Sphere>& s)
+{
+    double E = 0;
+    for (const Sphere& x : s) E += kineticEnergy(x);
+    return E;
+}
+
+} // namespace
+
+// One contact alone: the solution is the closure with e = 0 (the plastic
+// limit of the same Coulomb law), in the sliding and the sticking regime,
+// for a pair and for a wall.
+TEST(RestingContacts, OneContactIsTheClosureWithZeroRestitution)
+{
+    RandomPairs random(11);
+    for (int k = 0; k < 2000; ++k)
+    {
+        const Vector n = random.vector(1.0).normalized();
+        Sphere a = makeSphere(random.vector(0.01), random.vector(10.0),
+                              random.uniform(1e-3, 3e-3), random.uniform(1e-5, 1e-4));
+        Sphere b = makeSphere(random.vector(0.01), random.vector(10.0),
+                              random.uniform(1e-3, 3e-3), random.uniform(1e-5, 1e-4));
+        if (n.dot(a.velocity - b.velocity) <= 0) continue;   // approaching only
+        const ContactLaw law{0.0, random.uniform(0.0, 1.0)};
+        const bool wall = k % 3 == 0;
+
+        std::vector<Sphere> spheres = {a, b};
+        RestingContact c;
+        c.body = 0;
+        c.partner = wall ? -1 : 1;
+        c.normal = n;
+        c.wallVelocity = b.velocity;
+        c.friction = law.friction;
+        std::vector<RestingContact> contacts = {c};
+        const auto solution = solveRestingContacts(
+            contacts, [&](int i) -> Sphere& { return spheres[i]; }, true, 1e-15, 50);
+
+        if (wall)
+        {
+            collideWithWall(a, n, b.velocity, law);
+        }
+        else
+        {
+            collide(a, b, n, law);
+            EXPECT_LT((spheres[1].velocity - b.velocity).norm(), 1e-12) << k;
+            EXPECT_LT((spheres[1].angularVelocity - b.angularVelocity).norm(), 1e-9) << k;
+        }
+        EXPECT_LT((spheres[0].velocity - a.velocity).norm(), 1e-12) << k;
+        EXPECT_LT((spheres[0].angularVelocity - a.angularVelocity).norm(), 1e-9) << k;
+        if (!wall)    // (a moving wall may do work on the sphere)
+        {
+            EXPECT_GE(solution.energyDissipated, -1e-20) << k;
+        }
+    }
+}
+
+// A random cluster of contacts: momentum conserved, energy never added,
+// no contact left approaching beyond the tolerance, friction within the
+// Coulomb disc.
+TEST(RestingContacts, ClusterConservesMomentumAndDissipates)
+{
+    // a 4 x 4 x 4 touching lattice, random velocities and spins, its
+    // 144 lattice contacts (normals along the lattice edges)
+    RandomPairs random(5);
+    const int side = 4, n = side*side*side;
+    std::vector<Sphere> spheres;
+    for (int i = 0; i < n; ++i)
+    {
+        spheres.push_back(makeSphere(random.vector(0.01), random.vector(5.0),
+                                     0.002, random.uniform(2e-5, 1e-4)));
+    }
+    auto index = [&](int i, int j, int k) { return i + side*(j + side*k); };
+    std::vector<RestingContact> contacts;
+    for (int i = 0; i < side; ++i)
+        for (int j = 0; j < side; ++j)
+            for (int k = 0; k < side; ++k)
+                for (int axis = 0; axis < 3; ++axis)
+                {
+                    int next[3] = {i, j, k};
+                    if (++next[axis] == side) continue;
+                    RestingContact c;
+                    c.body = index(i, j, k);
+                    c.partner = index(next[0], next[1], next[2]);
+                    c.normal = Vector::Unit(axis);
+                    c.friction = 0.5;
+                    contacts.push_back(c);
+                }
+    ASSERT_EQ(contacts.size(), 144u);
+    Vector p0 = Vector::Zero();
+    for (const Sphere& s : spheres) p0 += s.mass*s.velocity;
+    const double E0 = totalEnergy(spheres);
+
+    const double tolerance = 1e-9;
+    const auto solution = solveRestingContacts(
+        contacts, [&](int i) -> Sphere& { return spheres[i]; }, true, tolerance, 5000);
+
+    Vector p1 = Vector::Zero();
+    for (const Sphere& s : spheres) p1 += s.mass*s.velocity;
+    EXPECT_LT((p1 - p0).norm(), 1e-15*n);
+    EXPECT_LE(totalEnergy(spheres), E0*(1 + 1e-14));
+    EXPECT_NEAR(solution.energyDissipated, E0 - totalEnergy(spheres), 1e-15);
+    EXPECT_LT(solution.residual, tolerance);
+    EXPECT_GT(solution.pressed, 0);
+    for (const RestingContact& c : contacts)
+    {
+        const Sphere& a = spheres[c.body];
+        const Sphere& b = spheres[c.partner];
+        // approach speed at most what the last sweep could still correct
+        EXPECT_LT(c.normal.dot(a.velocity - b.velocity), 10*tolerance);
+        EXPECT_GE(c.normalImpulse, 0);
+        EXPECT_LE(c.tangentImpulse.norm(), c.friction*c.normalImpulse*(1 + 1e-12));
+    }
+}
+
+// Without rotation the spins are left alone and the contact sticks on the
+// translational slip.
+TEST(RestingContacts, WithoutRotationSpinIsUntouched)
+{
+    std::vector<Sphere> spheres = {
+        makeSphere(Vector(0.3, 0, -0.001), Vector(0, 50, 0))};
+    RestingContact c;
+    c.normal = -Vector::UnitZ();       // floor below
+    c.friction = 0.4;
+    std::vector<RestingContact> contacts = {c};
+    solveRestingContacts(contacts, [&](int i) -> Sphere& { return spheres[i]; },
+                         false, 1e-15, 10);
+    EXPECT_NEAR(spheres[0].velocity.z(), 0, 1e-15);
+    // sliding: the tangential speed falls by f times the normal one
+    EXPECT_NEAR(spheres[0].velocity.x(), 0.3 - 0.4*0.001, 1e-15);
+    EXPECT_EQ(spheres[0].angularVelocity, Vector(0, 50, 0));
+}
+
+// A column of 20 touching spheres on a floor, each given gravity's kick of
+// one step: without resting contacts every step is an inelastic collapse
+// carried by the guards (TC rule); with them the first step builds the
+// column's contact impulses (a few residual collisions are allowed), and
+// from the second on, started from the carried impulses, no collision is
+// needed: the column is at rest to the tolerance, energy taken out.
+TEST(RestingContacts, ColumnOnAFloorComesToRestWithoutCollisions)
+{
+    const double r = 0.003, m = 2.8e-4, dt = 5e-5, g = 9.81;
+    const double kick = g*dt;
+    std::vector<Body> column;
+    for (int i = 0; i < 20; ++i)
+    {
+        column.push_back(bodyOf(Vector(0.05, 0.05, r + 2*r*i), Vector(0, 0, -kick), r, m));
+        column.back().id = 100 + i;
+    }
+    StepResolver resolver;
+    resolver.setWalls(boxWalls(Vector::Zero(), Vector(0.1, 0.1, 1.0)));
+    StepSettings s;
+    s.pairLaw = {0.85, 0.5};
+    s.wallLaws = {{0.85, 0.4}};
+    s.contactDuration = 1e-7;
+    std::vector<BodyOutcome> out;
+
+    const auto collapse = resolver.resolve(column, dt, s, out);
+    EXPECT_GT(collapse.elasticByTC, 100);
+
+    s.restingSpeed = 2*kick;
+    std::vector<Body> bodies = column;
+    for (int step = 0; step < 8; ++step)
+    {
+        const auto rest = resolver.resolve(bodies, dt, s, out);
+        EXPECT_EQ(rest.restingContacts, 20) << step;      // 19 pairs + the floor
+        EXPECT_EQ(rest.pairCollisions, 0) << step;
+        EXPECT_EQ(rest.wallCollisions, 0) << step;
+        EXPECT_GT(rest.energyDissipated, 0) << step;
+        // NNCG from zero impulses (a Gauss-Seidel would need ~1000 sweeps),
+        // then from the carried ones
+        EXPECT_LE(rest.restingSweeps, step == 0 ? 100 : 25) << step;
+        for (const BodyOutcome& o : out)
+        {
+            // what is left: closing micro gaps, clearing micro overlaps
+            EXPECT_LT(o.velocity.norm(), 0.02*kick) << step;
+        }
+        for (std::size_t i = 0; i < bodies.size(); ++i)
+        {
+            bodies[i].position += out[i].displacement;
+            bodies[i].velocity = out[i].velocity + Vector(0, 0, -kick);
+        }
+    }
+    for (std::size_t i = 0; i < bodies.size(); ++i)
+    {
+        EXPECT_LT((bodies[i].position - column[i].position).norm(), 1e-6*r) << i;
+    }
+
+    // A real impact on the column is still a binary collision
+    bodies.back().velocity.z() = -1.0;
+    const auto impact = resolver.resolve(bodies, dt, s, out);
+    EXPECT_GT(impact.pairCollisions, 0);
+    EXPECT_EQ(impact.restingContacts, 19);        // the top contact is not
+}
+
+// An overlapping resting pair is pushed apart no faster than it approached:
+// the overlap clears over the steps, energy never rises.
+TEST(RestingContacts, OverlapClearsWithoutAddingEnergy)
+{
+    const double r = 0.001, m = 1e-5, dt = 1e-4, depth = 1e-7, u = 1e-4;
+    std::vector<Body> pair = {
+        bodyOf(Vector(-r + depth/2, 0, 0), Vector(u/2, 0, 0), r, m),
+        bodyOf(Vector(r - depth/2, 0, 0), Vector(-u/2, 0, 0), r, m)};
+    StepResolver resolver;
+    StepSettings s;
+    s.pairLaw = {0.5, 0.3};
+    s.restingSpeed = 2*u;
+    std::vector<BodyOutcome> out;
+    const auto stats = resolver.resolve(pair, dt, s, out);
+    EXPECT_EQ(stats.restingContacts, 1);
+    EXPECT_EQ(stats.pairCollisions, 0);
+    // separation at min(depth/dt, u) = 1e-3 > u: limited to u
+    EXPECT_NEAR(out[1].velocity.x() - out[0].velocity.x(), std::min(depth/dt, u), 1e-12);
+    EXPECT_GE(stats.energyDissipated, -1e-22);
+}
