@@ -86,6 +86,7 @@ MODELS = {
 
 TRAJ_LINE = re.compile(r"trajectory: pair (\d+), wall (\d+), most events of one "
                        r"parcel (\d+), capped (\d+)")
+MODEL_CPU = re.compile(r"trajectory: pair .*, cpu (\S+) ms")
 EXEC = re.compile(r"^ExecutionTime = (\S+) s", re.M)
 SUBCYCLES = re.compile(r"^\s*(\d+) move-collide subCycles", re.M)
 NPARC = re.compile(r"Current number of parcels\s*=\s*(\d+)")
@@ -137,6 +138,7 @@ def run(name, n, steps, parcels, L, work):
         raise RuntimeError("%s: %d ExecutionTime lines for %d steps"
                            % (case.path, len(ex), steps))
     tr = TRAJ_LINE.findall(log)
+    cpu = [float(x) for x in MODEL_CPU.findall(log)]
     sc = SUBCYCLES.findall(log)
     nEnd = NPARC.findall(log)
     return {
@@ -151,6 +153,8 @@ def run(name, n, steps, parcels, L, work):
         "capped": sum(int(t[3]) for t in tr) if tr else None,
         "subCycles": sorted(set(int(x) for x in sc)) if sc else None,
         "parcelsEnd": int(nEnd[-1]) if nEnd else None,
+        # the model's own CPU per step (its log line), after the first step
+        "modelPerStep": sum(cpu[1:])/1e3/(len(cpu) - 1) if len(cpu) > 1 else None,
     }
 
 
@@ -198,25 +202,37 @@ def main():
         return "-" if x is None else fmt % x
 
     print("\n| N | model | steps | cells | solver CPU [s] (steps) | per step [ms] "
-          "| us/parcel-step | x none | total CPU [s] | total x none | pair coll. | wall coll. | max ev/parcel "
+          "| us/parcel-step | model us/parcel-step | x none | total CPU [s] | total x none | pair coll. | wall coll. | max ev/parcel "
           "| capped | sub-cycles | process wall [s] |")
-    print("|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|")
+    print("|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|")
     for r in rows:
-        print("| %d | %s | %d | %d | %.2f | %.2f | %.2f | %s | %.2f | %s | %s | %s | %s | %s | %s | %.1f |" % (
+        model = r["modelPerStep"]
+        print("| %d | %s | %d | %d | %.2f | %.2f | %.2f | %s | %s | %.2f | %s | %s | %s | %s | %s | %s | %.1f |" % (
             r["N"], r["model"], r["steps"], r["cells"], r["stepping"],
-            1e3*r["perStep"], 1e6*r["perStep"]/r["N"], f(r["ratio"], "%.2f"),
+            1e3*r["perStep"], 1e6*r["perStep"]/r["N"],
+            f(None if model is None else 1e6*model/r["N"], "%.3f"),
+            f(r["ratio"], "%.2f"),
             r["total"], f(r["ratioTotal"], "%.2f"),
             f(r["pair"], "%d"), f(r["wallHits"], "%d"), f(r["maxEvents"], "%d"),
             f(r["capped"], "%d"),
             "-" if not r["subCycles"] else ",".join(map(str, r["subCycles"])),
             r["wall"]))
 
-    # Scaling of the trajectory model's cost per parcel-step
-    traj = {r["N"]: 1e6*r["perStep"]/r["N"] for r in rows if r["model"] == "trajectory"}
-    if len(traj) > 1:
-        lo, hi = min(traj), max(traj)
-        print("\ntrajectory us/parcel-step N=%d -> N=%d: %.2f -> %.2f (x%.2f)"
-              % (lo, hi, traj[lo], traj[hi], traj[hi]/traj[lo]))
+    # Scaling of the cost per parcel-step: the model's own (its CPU time in
+    # the step, from its log line), the whole solver's with it, and the
+    # stock tracking's alone (none)
+    def scaling(label, per):
+        if len(per) > 1:
+            lo, hi = min(per), max(per)
+            print("%s us/parcel-step N=%d -> N=%d: %.3f -> %.3f (x%.2f)"
+                  % (label, lo, hi, per[lo], per[hi], per[hi]/per[lo]))
+    print()
+    scaling("trajectory model alone", {r["N"]: 1e6*r["modelPerStep"]/r["N"] for r in rows
+                                       if r["model"] == "trajectory" and r["modelPerStep"]})
+    scaling("solver with trajectory", {r["N"]: 1e6*r["perStep"]/r["N"] for r in rows
+                                       if r["model"] == "trajectory"})
+    scaling("solver with none      ", {r["N"]: 1e6*r["perStep"]/r["N"] for r in rows
+                                       if r["model"] == "none"})
 
 
 if __name__ == "__main__":

@@ -55,6 +55,12 @@ struct RestingContact
     double normalImpulse = 0;
     Vector tangentImpulse = Vector::Zero();
 
+    // Constants of the contact, set once before the sweeps: inverse masses,
+    // r/I of each sphere (0 without spin), and the effective masses along
+    // the normal, 1/(1/m1 + 1/m2), and the tangent, 1/(sum of 1/m + r^2/I)
+    double invMass1 = 0, invMass2 = 0, spin1 = 0, spin2 = 0;
+    double normalMass = 0, tangentMass = 0;
+
     bool wall() const { return partner < 0; }
 };
 
@@ -70,79 +76,81 @@ struct RestingSolution
 
 namespace detail {
 
-//- Inverse mass of a sphere along a contact's tangent, spin included:
-//  1/m + r^2/I = (7/2)/m for a solid sphere; without spin just 1/m.
-inline double tangentInverseMass(const Sphere& s, bool rotation)
+//- Set the constants of contact c between s1 and s2 (nullptr: a wall).
+inline void prepare(RestingContact& c, const Sphere& s1, const Sphere* s2, bool rotation)
 {
-    return (rotation ? 3.5 : 1.0)/s.mass;
+    c.invMass1 = 1/s1.mass;
+    c.invMass2 = s2 ? 1/s2->mass : 0.0;
+    c.spin1 = rotation ? s1.radius/s1.momentOfInertia() : 0.0;
+    c.spin2 = rotation && s2 ? s2->radius/s2->momentOfInertia() : 0.0;
+    c.normalMass = 1/(c.invMass1 + c.invMass2);
+    // 1/m + r^2/I = (7/2)/m for a solid sphere with spin, 1/m without
+    c.tangentMass = 1/
+    (
+        c.invMass1 + c.invMass2
+      + s1.radius*c.spin1 + (s2 ? s2->radius*c.spin2 : 0.0)
+    );
 }
 
 //- Apply impulse J (on sphere 2 along +J, on sphere 1 along -J) at the
-//  contact point; sphere 2 may be a wall (nullptr).
+//  contact point; sphere 2 may be a wall (nullptr). Tangential impulses
+//  also spin the spheres: the contact point of 1 is at +r1 n, that of 2 at
+//  -r2 n; both give dw = -(r/I) n x J.
 inline void applyImpulse
 (
+    const RestingContact& c,
     Sphere& s1,
     Sphere* s2,
-    const Vector& n,
     const Vector& J,
-    bool tangential,
-    bool rotation
+    bool tangential
 )
 {
-    s1.velocity -= J/s1.mass;
-    if (s2) s2->velocity += J/s2->mass;
-    if (tangential && rotation)
+    s1.velocity -= c.invMass1*J;
+    if (s2) s2->velocity += c.invMass2*J;
+    if (tangential && c.spin1 > 0)
     {
-        // the contact point of 1 is at +r1 n, that of 2 at -r2 n; both give
-        // dw = -(r/I) n x J
-        const Vector nxJ = n.cross(J);
-        s1.angularVelocity -= (s1.radius/s1.momentOfInertia())*nxJ;
-        if (s2) s2->angularVelocity -= (s2->radius/s2->momentOfInertia())*nxJ;
+        const Vector nxJ = c.normal.cross(J);
+        s1.angularVelocity -= c.spin1*nxJ;
+        if (s2) s2->angularVelocity -= c.spin2*nxJ;
     }
 }
 
 //- One Gauss-Seidel update of contact c; returns the largest change of a
 //  relative velocity it made.
-inline double relax(RestingContact& c, Sphere& s1, Sphere* s2, bool rotation)
+inline double relax(RestingContact& c, Sphere& s1, Sphere* s2)
 {
     const Vector& n = c.normal;
-    const Vector u2 = s2 ? s2->velocity : c.wallVelocity;
-    const double invMass1 = 1/s1.mass;
-    const double invMass2 = s2 ? 1/s2->mass : 0.0;
 
     // Normal: bring n.G0 to the target, keeping the accumulated Jn >= 0
-    const double approach = n.dot(s1.velocity - u2);
-    const double normalMass = 1/(invMass1 + invMass2);
-    const double Jn = std::max(0.0, c.normalImpulse + normalMass*(approach - c.targetApproach));
+    const Vector G0 = s1.velocity - (s2 ? s2->velocity : c.wallVelocity);
+    const double approach = n.dot(G0);
+    const double Jn =
+        std::max(0.0, c.normalImpulse + c.normalMass*(approach - c.targetApproach));
     const double dJn = Jn - c.normalImpulse;
     c.normalImpulse = Jn;
-    applyImpulse(s1, s2, n, dJn*n, false, rotation);
-    double change = std::abs(dJn)/normalMass;
+    applyImpulse(c, s1, s2, dJn*n, false);
+    const double change = std::abs(dJn)*(c.invMass1 + c.invMass2);
 
     // Tangent: bring the slip to zero within the Coulomb disc |Jt| <= f Jn
-    Vector Gc = s1.velocity - (s2 ? s2->velocity : c.wallVelocity);
-    if (rotation)
+    // (the normal impulse leaves the tangential velocities as they were)
+    Vector Gc = G0;
+    if (c.spin1 > 0)
     {
         Gc += s1.radius*s1.angularVelocity.cross(n);
         if (s2) Gc += s2->radius*s2->angularVelocity.cross(n);
     }
     const Vector slip = Gc - n.dot(Gc)*n;
-    const double tangentMass = 1/
-    (
-        tangentInverseMass(s1, rotation)
-      + (s2 ? tangentInverseMass(*s2, rotation) : 0.0)
-    );
-    Vector Jt = c.tangentImpulse + tangentMass*slip;
+    Vector Jt = c.tangentImpulse + c.tangentMass*slip;
     const double limit = c.friction*c.normalImpulse;
-    const double size = Jt.norm();
-    if (size > limit)
+    const double size2 = Jt.squaredNorm();
+    if (size2 > limit*limit)
     {
-        Jt *= (size > 0 ? limit/size : 0.0);
+        Jt *= (size2 > 0 ? limit/std::sqrt(size2) : 0.0);
     }
     const Vector dJt = Jt - c.tangentImpulse;
     c.tangentImpulse = Jt;
-    applyImpulse(s1, s2, n, dJt, true, rotation);
-    return std::max(change, dJt.norm()/tangentMass);
+    applyImpulse(c, s1, s2, dJt, true);
+    return std::max(change, dJt.norm()/c.tangentMass);
 }
 
 } // namespace detail
@@ -164,7 +172,6 @@ void sweep
 (
     std::vector<RestingContact>& contacts,
     SphereOf& sphereOf,
-    bool rotation,
     double tolerance,
     int maxSweeps,
     RestingSolution& solution
@@ -193,7 +200,7 @@ void sweep
             largest = std::max
             (
                 largest,
-                detail::relax(c, sphereOf(c.body), partner, rotation)
+                detail::relax(c, sphereOf(c.body), partner)
             );
         }
         solution.iterations = pass + 1;
@@ -237,8 +244,8 @@ void sweep
             c.normalImpulse += stepN;
             c.tangentImpulse += stepT;
             Sphere* partner = c.wall() ? nullptr : &sphereOf(c.partner);
-            applyImpulse(sphereOf(c.body), partner, c.normal, stepN*c.normal, false, rotation);
-            applyImpulse(sphereOf(c.body), partner, c.normal, stepT, true, rotation);
+            applyImpulse(c, sphereOf(c.body), partner, stepN*c.normal, false);
+            applyImpulse(c, sphereOf(c.body), partner, stepT, true);
         }
     }
 }
@@ -286,6 +293,14 @@ RestingSolution solveRestingContacts
 
     const double before = bodyEnergy();
 
+    for (RestingContact& c : contacts)
+    {
+        detail::prepare
+        (
+            c, sphereOf(c.body), c.wall() ? nullptr : &sphereOf(c.partner), rotation
+        );
+    }
+
     // The warm start: apply the impulses the contacts bring
     std::vector<Sphere> saved;
     bool warm = false;
@@ -299,14 +314,14 @@ RestingSolution solveRestingContacts
         for (const RestingContact& c : contacts)
         {
             Sphere* partner = c.wall() ? nullptr : &sphereOf(c.partner);
-            detail::applyImpulse(sphereOf(c.body), partner, c.normal,
-                                 c.normalImpulse*c.normal, false, rotation);
-            detail::applyImpulse(sphereOf(c.body), partner, c.normal,
-                                 c.tangentImpulse, true, rotation);
+            detail::applyImpulse(c, sphereOf(c.body), partner,
+                                 c.normalImpulse*c.normal, false);
+            detail::applyImpulse(c, sphereOf(c.body), partner,
+                                 c.tangentImpulse, true);
         }
     }
 
-    detail::sweep(contacts, sphereOf, rotation, tolerance, maxSweeps, solution);
+    detail::sweep(contacts, sphereOf, tolerance, maxSweeps, solution);
 
     if (warm && bodyEnergy() > before)
     {
@@ -320,7 +335,7 @@ RestingSolution solveRestingContacts
             c.normalImpulse = 0;
             c.tangentImpulse = Vector::Zero();
         }
-        detail::sweep(contacts, sphereOf, rotation, tolerance, maxSweeps, solution);
+        detail::sweep(contacts, sphereOf, tolerance, maxSweeps, solution);
     }
 
     for (const RestingContact& c : contacts)

@@ -74,7 +74,7 @@ struct StepSettings
     //- Contacts approaching slower than this are resting: resolved together
     //  as plastic contacts before the collisions; 0 switches it off
     double restingSpeed = 0;
-    int restingSweeps = 200;            //!< most Gauss-Seidel sweeps of them
+    int restingSweeps = 50;             //!< most sweeps of their solution
 
     //- Translations of periodic (cyclic) boundaries: a body also meets the
     //  images of the others shifted by any sum of +-1 of each

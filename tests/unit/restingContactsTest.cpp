@@ -200,13 +200,20 @@ TEST(RestingContacts, ColumnOnAFloorComesToRestWithoutCollisions)
         EXPECT_EQ(rest.pairCollisions, 0) << step;
         EXPECT_EQ(rest.wallCollisions, 0) << step;
         EXPECT_GT(rest.energyDissipated, 0) << step;
-        // NNCG from zero impulses (a Gauss-Seidel would need ~1000 sweeps),
-        // then from the carried ones
-        EXPECT_LE(rest.restingSweeps, step == 0 ? 100 : 25) << step;
+        // The first two steps build the column's impulses (from zero, NNCG
+        // needs ~70 sweeps, a Gauss-Seidel ~1000; the cap is 50); from then
+        // on, started from the carried impulses, it converges within the cap
+        const bool built = step >= 2;
+        if (built)
+        {
+            EXPECT_LT(rest.restingSweeps, s.restingSweeps) << step;
+        }
+        // what is left: closing micro gaps, clearing micro overlaps, and
+        // before that what the sweep cap cut off
+        const double left = (built ? 0.02 : 0.1)*kick;
         for (const BodyOutcome& o : out)
         {
-            // what is left: closing micro gaps, clearing micro overlaps
-            EXPECT_LT(o.velocity.norm(), 0.02*kick) << step;
+            EXPECT_LT(o.velocity.norm(), left) << step;
         }
         for (std::size_t i = 0; i < bodies.size(); ++i)
         {

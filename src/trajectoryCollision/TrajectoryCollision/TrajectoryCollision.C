@@ -11,6 +11,8 @@
 #include "Pstream.H"
 #include "OSspecific.H"
 
+#include <ctime>
+
 // * * * * * * * * * * * * * * * Local helpers  * * * * * * * * * * * * * * //
 
 namespace Foam
@@ -48,7 +50,15 @@ inline void checkKeywords
     }
 }
 
-//- Number of scalars packed per parcel: x, U, omega, r, m
+//- CPU time of the calling thread [s]
+static scalar threadCpuTime()
+{
+    timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec + 1e-9*t.tv_nsec;
+}
+
+//- Number of scalars packed per parcel: x, U, omega, r, m, origProc, origId
 static const label nPacked = 13;
 
 } // End namespace trajectoryCollisionDetail
@@ -522,10 +532,12 @@ void Foam::TrajectoryCollision<CloudType>::openOutputFile() const
         << "# columns 10-15: cumulative pair, wall, capped, tc, bias,"
         << " dissipated" << nl
         << "# resting: contacts resolved as resting (plastic) contacts in the"
-        << " step; sweeps: sweeps their solution took" << nl
+        << " step; sweeps: sweeps their solution took;" << nl
+        << "# cpu: CPU time of the model in the step (this processor) [s]"
+        << nl
         << "# time pair wall maxEvents capped tc bias dissipated wallOverlaps"
         << " sumPair sumWall sumCapped sumTc sumBias sumDissipated"
-        << " resting sweeps" << nl;
+        << " resting sweeps cpu" << nl;
 }
 
 
@@ -533,6 +545,9 @@ template<class CloudType>
 void Foam::TrajectoryCollision<CloudType>::resolveStep() const
 {
     using namespace trajectoryCollisionDetail;
+
+    // The model's own cost: CPU time of this thread, from here to the end
+    const scalar cpuStart = threadCpuTime();
 
     // nSubCycles() is const in the base class, but the step is resolved
     // here, once per time index, because this is the one hook that runs
@@ -656,7 +671,6 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
     {
         accumulateErosion(bodies);
     }
-    report();
 
     // Hand the outcome to the two half-steps through f: with w_fin the
     // final mean velocity and a dt/2 the half kick of gravity,
@@ -685,6 +699,9 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
                 p.momentOfInertia()*toFoam(out.angularVelocity);
         }
     }
+
+    stepCpu_ = threadCpuTime() - cpuStart;
+    report();
 }
 
 
@@ -704,6 +721,7 @@ Foam::TrajectoryCollision<CloudType>::TrajectoryCollision
     wallLawNames_(),
     resolver_(),
     lastTimeIndex_(-1),
+    stepCpu_(0),
     totals_(),
     stepStats_(),
     outputFilePtr_(),
@@ -817,6 +835,7 @@ Foam::TrajectoryCollision<CloudType>::TrajectoryCollision
     wallLawNames_(cm.wallLawNames_),
     resolver_(cm.resolver_),
     lastTimeIndex_(cm.lastTimeIndex_),
+    stepCpu_(cm.stepCpu_),
     totals_(cm.totals_),
     stepStats_(cm.stepStats_),
     outputFilePtr_(),
@@ -870,7 +889,8 @@ void Foam::TrajectoryCollision<CloudType>::report() const
         << ", TC " << s.elasticByTC
         << ", overlap bias " << s.overlapBias
         << ", dissipated " << s.energyDissipated << " J"
-        << ", wall overlaps " << s.wallOverlaps;
+        << ", wall overlaps " << s.wallOverlaps
+        << ", cpu " << 1e3*stepCpu_ << " ms";
     if (settings_.restingSpeed > 0)
     {
         Info<< ", resting " << s.restingContacts
@@ -891,7 +911,8 @@ void Foam::TrajectoryCollision<CloudType>::report() const
             << t.pairCollisions << ' ' << t.wallCollisions << ' '
             << t.cappedEvents << ' ' << t.elasticByTC << ' '
             << t.overlapBias << ' ' << t.energyDissipated << ' '
-            << s.restingContacts << ' ' << s.restingSweeps << endl;
+            << s.restingContacts << ' ' << s.restingSweeps << ' '
+            << stepCpu_ << endl;
     }
 }
 

@@ -157,6 +157,9 @@ class TrajectoryCollision
         //- Time index of the last resolved step
         mutable label lastTimeIndex_;
 
+        //- CPU time of the model in the last step [s]
+        mutable scalar stepCpu_;
+
         //- Counts since the start of this run
         mutable hardSphere::StepStatistics totals_;
 
