@@ -76,6 +76,11 @@ struct StepSettings
     double restingSpeed = 0;
     int restingSweeps = 50;             //!< most sweeps of their solution
 
+    //- A resting pair's slow approach is left to the next step's solution
+    //  while the overlap it leaves is within this fraction of the smaller
+    //  radius (otherwise it collides)
+    double restingOverlap = 5e-7;
+
     //- Translations of periodic (cyclic) boundaries: a body also meets the
     //  images of the others shifted by any sum of +-1 of each
     std::vector<Vector> periodicShifts;
@@ -207,14 +212,7 @@ private:
     std::vector<int> restingBegin_;     //!< body i's contacts: [begin_i, begin_i+1)
 
     //- Is the contact of body i with partner (image k) a resting contact
-    //  (found as one at the start of this step)? Those belong to the resting
-    //  solution: their residual approach, if it did not converge, is not made
-    //  a collision at the start of the step, nor later an approach slower
-    //  than the resting speed that a collision of one of the two gave them
-    //  (the overlap such an approach may leave, at most restingSpeed dt, is
-    //  cleared by the next step's resting solution). A harder knock still
-    //  travels through the contact as a collision, at its time. Pairs only:
-    //  see predictWalls.
+    //  (found as one at the start of this step)?
     bool isResting(int i, int partner, int k) const
     {
         if (restingBegin_.empty()) return false;
@@ -226,6 +224,39 @@ private:
             }
         }
         return false;
+    }
+
+    //- Is the approach of pair (i, j, image k), seen at time now with
+    //  separation d = x_i - x_j and relative velocity G, left to the resting
+    //  solution of the next step instead of being a collision? Only for a
+    //  resting contact (see isResting), approaching slower than the resting
+    //  speed (what the solution did not converge, or a slow knock from a
+    //  collision of one of the two), and only while the overlap it leaves at
+    //  the end of the step stays within restingOverlap of the smaller
+    //  radius: a bed then carries slow knocks without echoing them back and
+    //  forth as chains of collisions. Harder knocks collide, at their time.
+    //  (Pairs only: a wall contact always collides.)
+    bool leftToRest
+    (
+        int i,
+        int j,
+        int k,
+        const Vector& d,
+        const Vector& G,
+        double now
+    ) const
+    {
+        const double distance = d.norm();
+        const double approach = -d.dot(G)/distance;
+        if (!(approach <= settings_->restingSpeed)) return false;
+        const State& a = states_[i];
+        const State& b = states_[j];
+        const double endOverlap =
+            a.sphere.radius + b.sphere.radius - distance
+          + std::max(approach, 0.0)*(dt_ - now);
+        return endOverlap
+                <= settings_->restingOverlap*std::min(a.sphere.radius, b.sphere.radius)
+            && isResting(std::min(i, j), std::max(i, j), k);
     }
 
     //- The key of resting contact c (found with image k), and whether its
@@ -321,12 +352,7 @@ private:
         {
             return;
         }
-        if
-        (
-            !restingBegin_.empty()
-         && -d.dot(G) <= settings_->restingSpeed*d.norm()
-         && isResting(std::min(i, j), std::max(i, j), k)
-        )
+        if (!restingBegin_.empty() && leftToRest(i, j, k, d, G, now))
         {
             return;
         }
@@ -413,7 +439,7 @@ private:
             }
             bodyGrid_.query(query, [&](int j)
             {
-                if (j != i && (!pairsAbove || (j > i && !isResting(i, j, k))))
+                if (j != i && (!pairsAbove || j > i))
                 {
                     predictPair(i, j, k, now);
                 }
@@ -796,6 +822,7 @@ public:
         }
 
         requireNonNegative(settings.restingSpeed, "resting speed");
+        requireNonNegative(settings.restingOverlap, "resting overlap");
         dt_ = dt;
         settings_ = &settings;
         restingFloor_ = restingPrecision*settings.restingSpeed;

@@ -71,6 +71,7 @@ private:
     struct Range { long i0, i1, j0, j1, k0, k1; };
 
     double cellSize_ = 1;
+    double inverseCellSize_ = 1;
     Vector origin_ = Vector::Zero();
     long nx_ = 0, ny_ = 0, nz_ = 0;
 
@@ -81,6 +82,7 @@ private:
     // Hash part, for boxes that changed after the build
     std::unordered_map<std::uint64_t, std::vector<int>> moved_;
     std::vector<std::vector<std::uint64_t>> movedCellsOf_;
+    std::vector<int> movedItems_;     //!< items with hash entries
 
     std::vector<char> oversized_;
     std::vector<int> oversizedItems_;
@@ -88,9 +90,18 @@ private:
     std::vector<unsigned> stamp_;
     unsigned currentStamp_ = 0;
 
+    // Work arrays of build(), kept to reuse their memory
+    std::vector<Range> ranges_;
+    std::vector<int> fill_;
+
+    //- Cell index along one axis. Truncation instead of floor (no libm
+    //  call): cells -1 and 0 merge, which is safe since insertion and query
+    //  map alike and the map never decreases (overlapping boxes still share
+    //  a cell); the dense grid starts at the extent, so indices there are
+    //  >= 0 anyway.
     long index(double x, double o) const
     {
-        return long(std::floor((x - o)/cellSize_));
+        return long((x - o)*inverseCellSize_);
     }
 
     Range rangeOf(const Box& box) const
@@ -156,15 +167,24 @@ public:
             extent.include(Vector::Zero());
         }
         const Vector size = (extent.upper - extent.lower).cwiseMax(cellSize);
-        const double maxCells = std::max(8.0*n, 4096.0);
+        // At most ~2 cells per item: a dilute scene gets cells larger than
+        // its paths (a few candidates per query) instead of a grid mostly
+        // empty and larger than the caches
+        const double maxCells = std::max(2.0*n, 4096.0);
         cellSize_ = std::max(cellSize, std::cbrt(size.prod()/maxCells));
+        inverseCellSize_ = 1/cellSize_;
         origin_ = extent.lower;
         nx_ = long(size.x()/cellSize_) + 1;
         ny_ = long(size.y()/cellSize_) + 1;
         nz_ = long(size.z()/cellSize_) + 1;
 
         moved_.clear();
-        movedCellsOf_.assign(n, {});
+        for (const int item : movedItems_)
+        {
+            if (item < int(movedCellsOf_.size())) movedCellsOf_[item].clear();
+        }
+        movedItems_.clear();
+        movedCellsOf_.resize(n);
         oversized_.assign(n, 0);
         oversizedItems_.clear();
         stamp_.assign(n, 0);
@@ -172,7 +192,8 @@ public:
 
         // Counting sort of the items by cell
         cellStart_.assign(nx_*ny_*nz_ + 1, 0);
-        std::vector<Range> ranges(n);
+        std::vector<Range>& ranges = ranges_;
+        ranges.resize(n);
         for (int item = 0; item < n; ++item)
         {
             ranges[item] = rangeOf(boxes[item]);
@@ -191,7 +212,8 @@ public:
             cellStart_[c] += cellStart_[c - 1];
         }
         cellItems_.resize(cellStart_.back());
-        std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
+        std::vector<int>& fill = fill_;
+        fill.assign(cellStart_.begin(), cellStart_.end() - 1);
         for (int item = 0; item < n; ++item)
         {
             if (oversized_[item]) continue;
@@ -215,6 +237,7 @@ public:
             list.pop_back();
         }
         movedCellsOf_[item].clear();
+        movedItems_.push_back(item);
         const Range r = rangeOf(box);
         if (count(r) > maxCellsPerItem)
         {

@@ -36,7 +36,7 @@ WORK = os.environ.get("TC_TEST_WORK", os.path.join(tempfile.gettempdir(), "traje
 FILL = 0.25           # s, as the stock hopperInitialState
 DISCHARGE = 0.5       # s of hopperEmptying (stock: 5)
 # pairCollision's parcels escaped through the outlet by discharge time t
-PAIR_COLLISION_ESCAPED = {0.2: 28, 0.3: 56, 0.4: None, 0.5: None}
+PAIR_COLLISION_ESCAPED = {0.2: 28, 0.3: 56, 0.4: 86, 0.5: 118}
 HEIGHT = 0.5          # hopper top [m] (blockMeshDict, convertToMeters 1e-3)
 BOTTOM = -0.0779423   # the collection box below the orifice (hopperEmptying)
 WIDTH = 0.3

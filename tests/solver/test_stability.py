@@ -158,7 +158,7 @@ class InelasticCollapse(Stability):
         for a, b in zip(E, E[1:]):
             self.assertLessEqual(b, a + 20 * m * g * g * dt * dt * 50)
         worst = max(maxOverlap(states[t]) for t in times[1:])
-        self.assertLess(worst, 1e-6 * 50)
+        self.assertLess(worst, 1e-6)     # no overlap beyond 1e-6 r left
         maxEvents = max(row[3] for row in rows)
         self.assertLessEqual(maxEvents, 1000)
         top = max(p.x[2] for p in states[times[-1]])

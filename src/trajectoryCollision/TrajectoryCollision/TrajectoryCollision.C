@@ -112,7 +112,7 @@ void Foam::TrajectoryCollision<CloudType>::readCoeffs()
         ({
             "e", "mu", "walls", "rotation", "ordered",
             "maxEventsPerParcel", "contactDuration", "restingSpeed",
-            "erosion"
+            "restingOverlap", "erosion"
         }),
         context
     );
@@ -137,6 +137,16 @@ void Foam::TrajectoryCollision<CloudType>::readCoeffs()
                 << " resting contacts off; leave it out for 2 |g| deltaT)"
                 << exit(FatalIOError);
         }
+    }
+
+    settings_.restingOverlap =
+        dict.lookupOrDefault<scalar>("restingOverlap", 5e-7);
+    if (!(settings_.restingOverlap >= 0) || !std::isfinite(settings_.restingOverlap))
+    {
+        FatalIOErrorInFunction(dict)
+            << "restingOverlap = " << settings_.restingOverlap << " in "
+            << context << " must be finite and >= 0 (a fraction of the"
+            << " radius)" << exit(FatalIOError);
     }
 
     if (settings_.maxEventsPerBody < 1)
@@ -782,6 +792,11 @@ Foam::TrajectoryCollision<CloudType>::TrajectoryCollision
     else if (settings_.restingSpeed > 0)
     {
         Info<< "below restingSpeed " << settings_.restingSpeed << " m/s";
+    }
+    if (automaticRestingSpeed_ ? gravity_ : settings_.restingSpeed > 0)
+    {
+        Info<< ", slow knocks left to the next step up to restingOverlap "
+            << settings_.restingOverlap << " r";
     }
     else
     {

@@ -82,6 +82,11 @@ Usage
                             //   approaching slower are resting contacts,
                             //   resolved together as plastic contacts with
                             //   Coulomb friction (beds, piles, hoppers)
+        restingOverlap 5e-7; // optional, default 5e-7: a resting pair
+                            //   knocked slower than restingSpeed during the
+                            //   step is left to the next step's resting
+                            //   solution (no collision) while the overlap
+                            //   it leaves is within this fraction of r
         erosion             // optional: erosion from this model's impacts
         {
             patches (elbowWall);      // patch names or regexes (in walls)
