@@ -572,12 +572,18 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
     const vector g(cloud.g().value());
     const volScalarField& rhoc = cloud.rho();
 
-    // Pack the local parcels
+    // Pack the local parcels. Their collision force and torque are zeroed
+    // here, in the one pass over the cloud; only the parcels the step
+    // changes are visited again (through their pointers), to set them.
     scalarField packed(nPacked*cloud.size());
     vectorField halfKick(cloud.size());     // a dt/2 of each parcel
+    std::vector<parcelType*> local(cloud.size());
     label n = 0;
-    for (const parcelType& p : cloud)
+    for (parcelType& p : cloud)
     {
+        local[n] = &p;
+        p.f() = Zero;
+        p.torque() = Zero;
         if (mag(p.nParticle() - 1) > 1e-9)
         {
             FatalErrorInFunction
@@ -621,7 +627,8 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
         Pstream::scatterList(allPacked);
     }
 
-    std::vector<hardSphere::Body> bodies;
+    std::vector<hardSphere::Body>& bodies = bodies_;    // memory reused
+    bodies.clear();
     {
         label total = 0;
         for (const scalarField& q : allPacked) total += q.size()/nPacked;
@@ -660,7 +667,7 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
         settings_.restingSpeed = 4*kick;
     }
 
-    std::vector<hardSphere::BodyOutcome> outcomes;
+    std::vector<hardSphere::BodyOutcome>& outcomes = outcomes_;
     try
     {
         impacts_.clear();
@@ -687,18 +694,15 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
     //   f = 2 m (w_fin - D/dt)/dt,  U = 2 D/dt - w_fin - a dt/2
     // so the track (which adds a dt) moves the parcel by D and ends it
     // at w_fin + a dt/2
-    label i = myStart;
-    label k = 0;
-    for (parcelType& p : cloud)
+    for (label k = 0; k < n; ++k)
     {
-        const hardSphere::BodyOutcome& out = outcomes[i++];
-        const vector& kick = halfKick[k++];
-        p.torque() = Zero;
+        const hardSphere::BodyOutcome& out = outcomes[myStart + k];
         if (!out.changed)
         {
-            p.f() = Zero;
             continue;
         }
+        parcelType& p = *local[k];
+        const vector& kick = halfKick[k];
         const vector D = toFoam(out.displacement);
         const vector wFinal = toFoam(out.velocity);
         p.f() = 2*p.mass()*(wFinal - D/dt)/dt;

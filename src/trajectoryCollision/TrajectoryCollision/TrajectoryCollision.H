@@ -171,6 +171,10 @@ class TrajectoryCollision
         //- Counts of the current step
         mutable hardSphere::StepStatistics stepStats_;
 
+        //- The step's bodies and outcomes (members to reuse their memory)
+        mutable std::vector<hardSphere::Body> bodies_;
+        mutable std::vector<hardSphere::BodyOutcome> outcomes_;
+
 
         //- Cumulative output file (master only)
         mutable autoPtr<OFstream> outputFilePtr_;
