@@ -13,7 +13,7 @@ which was computed once with
         ./Allrun -short -only pairCollision
 
 (2026-12-14: the counts below, read from its log at the end of each 0.1 s
-of discharge; pairCollision takes ~0.22 s of CPU per step here, ~45 min
+of discharge; pairCollision takes ~0.22 s of CPU per step here, ~1 h
 for this, so they are stored here). The trajectory run takes ~10 min.
 
 Run with: cmake -S . -B build -DTC_LONG_TESTS=ON && ./Alltest -L long
