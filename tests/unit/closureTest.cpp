@@ -15,16 +15,6 @@ constexpr double pi = 3.14159265358979323846;
 // A few ulps of the unit-order quantities compared below.
 constexpr double tight = 1e-13;
 
-Sphere makeSphere(double r, double m, Vector u, Vector w = Vector::Zero())
-{
-    Sphere s;
-    s.radius = r;
-    s.mass = m;
-    s.velocity = u;
-    s.angularVelocity = w;
-    return s;
-}
-
 } // namespace
 
 // Head-on, unequal masses: u1' = (m1 u1 + m2 u2 - m2 e (u1 - u2))/(m1 + m2)

@@ -12,16 +12,6 @@ using namespace hardSphereTest;
 
 namespace {
 
-Sphere makeSphere(Vector u, Vector w, double r = 0.002, double m = 8e-5)
-{
-    Sphere s;
-    s.radius = r;
-    s.mass = m;
-    s.velocity = u;
-    s.angularVelocity = w;
-    return s;
-}
-
 Body bodyOf(Vector x, Vector u, double r, double m)
 {
     Body b;
@@ -50,10 +40,10 @@ TEST(RestingContacts, OneContactIsTheClosureWithZeroRestitution)
     for (int k = 0; k < 2000; ++k)
     {
         const Vector n = random.vector(1.0).normalized();
-        Sphere a = makeSphere(random.vector(0.01), random.vector(10.0),
-                              random.uniform(1e-3, 3e-3), random.uniform(1e-5, 1e-4));
-        Sphere b = makeSphere(random.vector(0.01), random.vector(10.0),
-                              random.uniform(1e-3, 3e-3), random.uniform(1e-5, 1e-4));
+        Sphere a = makeSphere(random.uniform(1e-3, 3e-3), random.uniform(1e-5, 1e-4),
+                              random.vector(0.01), random.vector(10.0));
+        Sphere b = makeSphere(random.uniform(1e-3, 3e-3), random.uniform(1e-5, 1e-4),
+                              random.vector(0.01), random.vector(10.0));
         if (n.dot(a.velocity - b.velocity) <= 0) continue;   // approaching only
         const ContactLaw law{0.0, random.uniform(0.0, 1.0)};
         const bool wall = k % 3 == 0;
@@ -100,8 +90,8 @@ TEST(RestingContacts, ClusterConservesMomentumAndDissipates)
     std::vector<Sphere> spheres;
     for (int i = 0; i < n; ++i)
     {
-        spheres.push_back(makeSphere(random.vector(0.01), random.vector(5.0),
-                                     0.002, random.uniform(2e-5, 1e-4)));
+        spheres.push_back(makeSphere(0.002, random.uniform(2e-5, 1e-4),
+                                     random.vector(0.01), random.vector(5.0)));
     }
     auto index = [&](int i, int j, int k) { return i + side*(j + side*k); };
     std::vector<RestingContact> contacts;
@@ -151,7 +141,7 @@ TEST(RestingContacts, ClusterConservesMomentumAndDissipates)
 TEST(RestingContacts, WithoutRotationSpinIsUntouched)
 {
     std::vector<Sphere> spheres = {
-        makeSphere(Vector(0.3, 0, -0.001), Vector(0, 50, 0))};
+        makeSphere(0.002, 8e-5, Vector(0.3, 0, -0.001), Vector(0, 50, 0))};
     RestingContact c;
     c.normal = -Vector::UnitZ();       // floor below
     c.friction = 0.4;

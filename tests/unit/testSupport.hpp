@@ -11,6 +11,17 @@ namespace hardSphereTest {
 using hardSphere::Sphere;
 using hardSphere::Vector;
 
+//- A sphere of radius r and mass m moving with u, spinning with w.
+inline Sphere makeSphere(double r, double m, Vector u, Vector w = Vector::Zero())
+{
+    Sphere s;
+    s.radius = r;
+    s.mass = m;
+    s.velocity = u;
+    s.angularVelocity = w;
+    return s;
+}
+
 //- Total linear momentum of a pair.
 inline Vector momentum(const Sphere& a, const Sphere& b)
 {
