@@ -47,8 +47,10 @@ def main():
     print("| 5. Two spheres 50% overlapping, approaching / separating | collide at once with the "
           "overlap-clearing e (approaching), left alone (separating), no teleporting, apart "
           "within 1 ms | exact (1e-12) |")
+    with open(os.path.join(HERE, "test_badInput.py")) as f:
+        badCases = sum(line.lstrip().startswith("def test_") for line in f)
     print("| 7. Bad dictionaries (tests/solver/test_badInput.py) | fatal error naming the keyword, "
-          "no time directory written | 10 cases |")
+          "no time directory written | %d cases |" % badCases)
     print()
     print("Stability suite: %s" % status)
     if out.returncode:

@@ -70,6 +70,14 @@ class BadInput(unittest.TestCase):
         self.expectFatal("maxEvents", {"e": 0.9, "mu": 0.3, "maxEventsPerParcel": 0},
                          ["maxEventsPerParcel = 0", ">= 1"])
 
+    def test_negativeRestingSpeed(self):
+        self.expectFatal("restingSpeed", {"e": 0.9, "mu": 0.3, "restingSpeed": -1},
+                         ["restingSpeed = -1", "must be finite and >= 0"])
+
+    def test_negativeRestingOverlap(self):
+        self.expectFatal("restingOverlap", {"e": 0.9, "mu": 0.3, "restingOverlap": -0.1},
+                         ["restingOverlap = -0.1", "must be finite and >= 0"])
+
     def test_nParticleNotOne(self):
         def edit(case):
             path = os.path.join(case.path, "0", "lagrangian", "kinematicCloud", "nParticle")
