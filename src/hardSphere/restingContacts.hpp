@@ -18,9 +18,10 @@
 //            to zero (sticking) or slides at the Coulomb limit.
 //
 // Projected Gauss-Seidel on the accumulated impulses: every update of one
-// contact lowers the kinetic energy (a projection onto a convex set), so the
-// iteration never adds energy, whether it converged or not. Contacts still
-// approaching when it stops are left to the binary collisions of the step.
+// contact lowers the kinetic energy (a projection onto a convex set); the
+// conjugate steps that accelerate it (NNCG, below) carry no such guarantee
+// one by one. Contacts still approaching when it stops are left to the
+// binary collisions of the step.
 // The impulses a contact carried in the previous step are the first guess
 // (warm start, as Box2D): the weight of a deep bed is carried from the first
 // sweep instead of diffusing through it over hundreds. A warm start that
@@ -35,6 +36,7 @@
 #include "closure.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace hardSphere {
@@ -45,6 +47,7 @@ struct RestingContact
 {
     int body = 0;
     int partner = -1;
+    int image = 0;                        //!< partner's periodic image (pairs)
     Vector normal = Vector::UnitZ();      //!< unit, from body to partner
     Vector wallVelocity = Vector::Zero();
     double friction = 0;                  //!< Coulomb f of the contact
@@ -115,6 +118,32 @@ inline void applyImpulse
     }
 }
 
+//- Apply contact c's normal impulse Jn (along its normal) and tangential
+//  impulse Jt.
+inline void applyContactImpulse
+(
+    const RestingContact& c,
+    Sphere& s1,
+    Sphere* s2,
+    double Jn,
+    const Vector& Jt
+)
+{
+    applyImpulse(c, s1, s2, Jn*c.normal, false);
+    applyImpulse(c, s1, s2, Jt, true);
+}
+
+//- Jt brought within the Coulomb disc |Jt| <= limit.
+inline Vector withinCoulombDisc(const Vector& Jt, double limit)
+{
+    const double size2 = Jt.squaredNorm();
+    if (size2 > limit*limit)
+    {
+        return Jt*(size2 > 0 ? limit/std::sqrt(size2) : 0.0);
+    }
+    return Jt;
+}
+
 //- One Gauss-Seidel update of contact c; returns the largest change of a
 //  relative velocity it made.
 inline double relax(RestingContact& c, Sphere& s1, Sphere* s2)
@@ -140,33 +169,26 @@ inline double relax(RestingContact& c, Sphere& s1, Sphere* s2)
         if (s2) Gc += s2->radius*s2->angularVelocity.cross(n);
     }
     const Vector slip = Gc - n.dot(Gc)*n;
-    Vector Jt = c.tangentImpulse + c.tangentMass*slip;
-    const double limit = c.friction*c.normalImpulse;
-    const double size2 = Jt.squaredNorm();
-    if (size2 > limit*limit)
-    {
-        Jt *= (size2 > 0 ? limit/std::sqrt(size2) : 0.0);
-    }
+    const Vector Jt = withinCoulombDisc
+    (
+        c.tangentImpulse + c.tangentMass*slip, c.friction*c.normalImpulse
+    );
     const Vector dJt = Jt - c.tangentImpulse;
     c.tangentImpulse = Jt;
     applyImpulse(c, s1, s2, dJt, true);
     return std::max(change, dJt.norm()/c.tangentMass);
 }
 
-} // namespace detail
-
-namespace detail {
-
 //- Sweeps until the largest correction of a sweep is below tolerance or
-//  maxSweeps were made: Gauss-Seidel sweeps, alternately forwards and
-//  backwards, accelerated as the nonsmooth nonlinear conjugate gradient
-//  method (NNCG, Silcowski et al. 2014): after each forward sweep the change of the
-//  impulses is continued along the previous direction by the Fletcher-Reeves
-//  factor beta = |dJ_k|^2/|dJ_k-1|^2, restarted whenever beta > 1. Plain
+//  maxSweeps were made: forward Gauss-Seidel sweeps, accelerated as the
+//  nonsmooth nonlinear conjugate gradient method (NNCG, Silcowski et al.
+//  2014): after each sweep the change of the impulses is continued along
+//  the previous direction by the Fletcher-Reeves factor
+//  beta = |dJ_k|^2/|dJ_k-1|^2, restarted whenever beta >= 1. Plain
 //  Gauss-Seidel carries a load through a chain of N contacts in ~N^2 sweeps,
 //  this in ~N (a column of 20 on a floor to 1e-12 of its speed: 3142
-//  sweeps of Gauss-Seidel, 247 of this). It ends with a Gauss-Seidel sweep: the impulses returned are
-//  projected (Jn >= 0, |Jt| <= f Jn).
+//  sweeps of Gauss-Seidel, 247 of this). It ends with a Gauss-Seidel sweep:
+//  the impulses returned are projected (Jn >= 0, |Jt| <= f Jn).
 template<class SphereOf>
 void sweep
 (
@@ -177,31 +199,23 @@ void sweep
     RestingSolution& solution
 )
 {
-    const int n = contacts.size();
-    // impulses before the sweep, the search direction (4 per contact)
-    std::vector<double> previous(4*n), direction(4*n, 0.0);
-    auto store = [&](std::vector<double>& to)
+    struct Impulse
     {
-        for (int k = 0; k < n; ++k)
-        {
-            to[4*k] = contacts[k].normalImpulse;
-            for (int d = 0; d < 3; ++d) to[4*k + 1 + d] = contacts[k].tangentImpulse[d];
-        }
+        double normal = 0;
+        Vector tangent = Vector::Zero();
     };
+    const int n = contacts.size();
+    std::vector<Impulse> previous(n), direction(n);   // before the sweep; search direction
     double lastChange = 0;
     for (int pass = 0; pass < maxSweeps; ++pass)
     {
-        store(previous);
         double largest = 0;
         for (int k = 0; k < n; ++k)
         {
             RestingContact& c = contacts[k];
+            previous[k] = {c.normalImpulse, c.tangentImpulse};
             Sphere* partner = c.wall() ? nullptr : &sphereOf(c.partner);
-            largest = std::max
-            (
-                largest,
-                detail::relax(c, sphereOf(c.body), partner)
-            );
+            largest = std::max(largest, relax(c, sphereOf(c.body), partner));
         }
         solution.iterations = pass + 1;
         solution.residual = largest;
@@ -214,11 +228,11 @@ void sweep
         double change = 0;
         for (int k = 0; k < n; ++k)
         {
-            const double dn = contacts[k].normalImpulse - previous[4*k];
+            const double dn = contacts[k].normalImpulse - previous[k].normal;
             change += dn*dn;
             for (int d = 0; d < 3; ++d)
             {
-                const double dt = contacts[k].tangentImpulse[d] - previous[4*k + 1 + d];
+                const double dt = contacts[k].tangentImpulse[d] - previous[k].tangent[d];
                 change += dt*dt;
             }
         }
@@ -226,26 +240,21 @@ void sweep
         lastChange = change;
         if (!(beta < 1))
         {
-            std::fill(direction.begin(), direction.end(), 0.0);
+            std::fill(direction.begin(), direction.end(), Impulse());
             continue;
         }
         for (int k = 0; k < n; ++k)
         {
             RestingContact& c = contacts[k];
-            double* p = &direction[4*k];
-            const double stepN = beta*p[0];
-            Vector stepT;
-            for (int d = 0; d < 3; ++d) stepT[d] = beta*p[1 + d];
-            p[0] = stepN + (c.normalImpulse - previous[4*k]);
-            for (int d = 0; d < 3; ++d)
-            {
-                p[1 + d] = stepT[d] + (c.tangentImpulse[d] - previous[4*k + 1 + d]);
-            }
+            Impulse& p = direction[k];
+            const double stepN = beta*p.normal;
+            const Vector stepT = beta*p.tangent;
+            p.normal = stepN + (c.normalImpulse - previous[k].normal);
+            p.tangent = stepT + (c.tangentImpulse - previous[k].tangent);
             c.normalImpulse += stepN;
             c.tangentImpulse += stepT;
             Sphere* partner = c.wall() ? nullptr : &sphereOf(c.partner);
-            applyImpulse(c, sphereOf(c.body), partner, stepN*c.normal, false);
-            applyImpulse(c, sphereOf(c.body), partner, stepT, true);
+            applyContactImpulse(c, sphereOf(c.body), partner, stepN, stepT);
         }
     }
 }
@@ -314,10 +323,10 @@ RestingSolution solveRestingContacts
         for (const RestingContact& c : contacts)
         {
             Sphere* partner = c.wall() ? nullptr : &sphereOf(c.partner);
-            detail::applyImpulse(c, sphereOf(c.body), partner,
-                                 c.normalImpulse*c.normal, false);
-            detail::applyImpulse(c, sphereOf(c.body), partner,
-                                 c.tangentImpulse, true);
+            detail::applyContactImpulse
+            (
+                c, sphereOf(c.body), partner, c.normalImpulse, c.tangentImpulse
+            );
         }
     }
 

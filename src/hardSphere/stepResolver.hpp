@@ -162,6 +162,7 @@ private:
         double lastCollision = -1;
         unsigned count = 0;
         int events = 0;
+        long long id = -1;      //!< Body::id
     };
 
     std::vector<WallFace> faces_;
@@ -207,8 +208,6 @@ private:
         Vector tangentImpulse;
     };
     std::unordered_map<ContactKey, Carried, ContactKeyHash> carried_;
-    std::vector<long long> ids_;
-    std::vector<int> restingImages_;
     std::vector<int> restingBegin_;     //!< body i's contacts: [begin_i, begin_i+1)
 
     //- Is the contact of body i with partner (image k) a resting contact
@@ -218,7 +217,8 @@ private:
         if (restingBegin_.empty()) return false;
         for (int m = restingBegin_[i]; m < restingBegin_[i + 1]; ++m)
         {
-            if (restingContacts_[m].partner == partner && restingImages_[m] == k)
+            const RestingContact& c = restingContacts_[m];
+            if (c.partner == partner && c.image == k)
             {
                 return true;
             }
@@ -259,17 +259,21 @@ private:
             && isResting(std::min(i, j), std::max(i, j), k);
     }
 
-    //- The key of resting contact c (found with image k), and whether its
-    //  body is the key's first
-    std::pair<ContactKey, bool> keyOf(const RestingContact& c, int k) const
+    //- The key of resting contact c, and the sign of its tangential impulse
+    //  as seen from the key's first body; none when a body has no identity
+    std::optional<std::pair<ContactKey, double>> keyOf(const RestingContact& c) const
     {
-        const long long a = ids_[c.body];
-        const long long b = c.wall() ? c.partner : ids_[c.partner];
+        const long long a = states_[c.body].id;
+        const long long b = c.wall() ? c.partner : states_[c.partner].id;
+        if (a < 0 || (!c.wall() && b < 0))
+        {
+            return std::nullopt;
+        }
         if (c.wall() || a <= b)
         {
-            return {{a, b, k}, true};
+            return std::make_pair(ContactKey{a, b, c.image}, 1.0);
         }
-        return {{b, a, k}, false};
+        return std::make_pair(ContactKey{b, a, c.image}, -1.0);
     }
 
     //- Start contacts from the impulses they carried in the previous step
@@ -278,19 +282,17 @@ private:
     void warmStart()
     {
         if (carried_.empty()) return;
-        for (std::size_t m = 0; m < restingContacts_.size(); ++m)
+        for (RestingContact& c : restingContacts_)
         {
-            RestingContact& c = restingContacts_[m];
-            if (ids_[c.body] < 0 || (!c.wall() && ids_[c.partner] < 0)) continue;
-            const auto [key, forward] = keyOf(c, restingImages_[m]);
-            const auto found = carried_.find(key);
+            const auto key = keyOf(c);
+            if (!key) continue;
+            const auto found = carried_.find(key->first);
             if (found == carried_.end()) continue;
             c.normalImpulse = found->second.normalImpulse;
-            Vector Jt = (forward ? 1.0 : -1.0)*found->second.tangentImpulse;
+            Vector Jt = key->second*found->second.tangentImpulse;
             Jt -= c.normal.dot(Jt)*c.normal;
-            const double limit = c.friction*c.normalImpulse;
-            if (Jt.norm() > limit) Jt *= limit/Jt.norm();
-            c.tangentImpulse = Jt;
+            c.tangentImpulse =
+                detail::withinCoulombDisc(Jt, c.friction*c.normalImpulse);
         }
     }
 
@@ -298,14 +300,14 @@ private:
     void carry()
     {
         carried_.clear();
-        for (std::size_t m = 0; m < restingContacts_.size(); ++m)
+        for (const RestingContact& c : restingContacts_)
         {
-            const RestingContact& c = restingContacts_[m];
             if (!(c.normalImpulse > 0)) continue;
-            if (ids_[c.body] < 0 || (!c.wall() && ids_[c.partner] < 0)) continue;
-            const auto [key, forward] = keyOf(c, restingImages_[m]);
-            carried_[key] =
-                {c.normalImpulse, (forward ? 1.0 : -1.0)*c.tangentImpulse};
+            if (const auto key = keyOf(c))
+            {
+                carried_[key->first] =
+                    {c.normalImpulse, key->second*c.tangentImpulse};
+            }
         }
     }
     double dt_ = 0;
@@ -422,11 +424,11 @@ private:
         }
     }
 
-    //- Predict everything for body i from time now; with pairsAbove, only
-    //  partners of higher index (the first pass sees each pair once).
-    void predict(int i, double now, bool pairsAbove)
+    //- Visit (j, k) for every body j registered near box as periodic image
+    //  k (k = 0: the body itself)
+    template<class Visit>
+    void queryImages(const Box& box, Visit&& visit)
     {
-        const Box box = sweptBox(states_[i]);
         for (int k = 0; k < int(shifts_.size()); ++k)
         {
             // Partners of image k lie near the box moved by -shift
@@ -437,14 +439,21 @@ private:
             {
                 continue;
             }
-            bodyGrid_.query(query, [&](int j)
-            {
-                if (j != i && (!pairsAbove || j > i))
-                {
-                    predictPair(i, j, k, now);
-                }
-            });
+            bodyGrid_.query(query, [&](int j) { visit(j, k); });
         }
+    }
+
+    //- Predict everything for body i from time now; with pairsAbove, only
+    //  partners of higher index (the first pass sees each pair once).
+    void predict(int i, double now, bool pairsAbove)
+    {
+        queryImages(sweptBox(states_[i]), [&](int j, int k)
+        {
+            if (j != i && (!pairsAbove || j > i))
+            {
+                predictPair(i, j, k, now);
+            }
+        });
         predictWalls(i, now);
     }
 
@@ -652,67 +661,67 @@ private:
         near.include(a.position);
         near.grow(a.sphere.radius + reach);
 
-        // The most approach the solution allows: a gap may close within the
-        // step (a speculative contact, as Box2D's), an overlap is cleared
-        // within the step by a separation never faster than the contact
-        // approached (no energy added)
-        auto target = [&](double depth, double approach)
+        // Contact c of i with a partner at d from i's centre (the partner's
+        // centre, or the nearest point of a wall face), touching when
+        // |d| = radii, the partner moving with v: resting if its gap is
+        // within reach and it approaches no faster than the resting speed
+        // (faster: an impact, a collision). The most approach the solution
+        // allows then:
+        // a gap may close within the step (a speculative contact, as
+        // Box2D's), an overlap is cleared within the step by a separation
+        // never faster than the contact approached (no energy added).
+        auto consider = [&]
+        (
+            const Vector& d,
+            double radii,
+            const Vector& v,
+            RestingContact c
+        )
         {
-            if (depth < 0) return -depth/dt_;
-            return approach > 0 ? -std::min(depth/dt_, approach) : 0.0;
+            const double distance = d.norm();
+            const double gap = distance - radii;
+            if (!(distance > 0) || gap > reach) return;
+            c.body = i;
+            c.normal = d/distance;
+            const double approach = c.normal.dot(a.sphere.velocity - v);
+            if (approach > speed) return;
+            c.targetApproach = gap > 0 ? gap/dt_
+              : approach > 0 ? -std::min(-gap/dt_, approach) : 0.0;
+            restingContacts_.push_back(c);
         };
 
-        for (int k = 0; k < int(shifts_.size()); ++k)
+        queryImages(near, [&](int j, int k)
         {
-            Box query = near;
-            query.lower -= shifts_[k];
-            query.upper -= shifts_[k];
-            if (k > 0 && !overlaps(query, extent_))
-            {
-                continue;
-            }
-            bodyGrid_.query(query, [&](int j)
-            {
-                if (j <= i) return;
-                const State& b = states_[j];
-                const Vector d = b.position + shifts_[k] - a.position;
-                const double distance = d.norm();
-                const double gap = distance - a.sphere.radius - b.sphere.radius;
-                if (!(distance > 0) || gap > reach) return;
-                const Vector n = d/distance;
-                const double approach = n.dot(a.sphere.velocity - b.sphere.velocity);
-                if (approach > speed) return;      // an impact: a collision
-                RestingContact c;
-                c.body = i;
-                c.partner = j;
-                c.normal = n;
-                c.friction = settings_->pairLaw.friction;
-                c.targetApproach = target(-gap, approach);
-                restingContacts_.push_back(c);
-                restingImages_.push_back(k);
-            });
-        }
+            if (j <= i) return;
+            const State& b = states_[j];
+            RestingContact c;
+            c.partner = j;
+            c.image = k;
+            c.friction = settings_->pairLaw.friction;
+            consider
+            (
+                b.position + shifts_[k] - a.position,
+                a.sphere.radius + b.sphere.radius,
+                b.sphere.velocity,
+                c
+            );
+        });
 
         faceGrid_.query(near, [&](int f)
         {
             const WallFace& face = faces_[f];
             if ((a.position - face.centre).dot(face.normal) <= 0) return;
-            const Vector d = closestPointOnFace(face, a.position) - a.position;
-            const double distance = d.norm();
-            const double gap = distance - a.sphere.radius;
-            if (!(distance > 0) || gap > reach) return;
-            const Vector n = d/distance;
-            const double approach = n.dot(a.sphere.velocity - face.velocity);
-            if (approach > speed) return;
             RestingContact c;
-            c.body = i;
             c.partner = -f - 1;
-            c.normal = n;
             c.wallVelocity = face.velocity;
             c.friction = settings_->wallLaws.at(face.law).friction;
-            c.targetApproach = target(-gap, approach);
-            restingContacts_.push_back(c);
-            restingImages_.push_back(0);
+            consider
+            (
+                closestPointOnFace(face, a.position) - a.position,
+                a.sphere.radius,
+                face.velocity,
+                c
+            );
         });
     }
 
@@ -720,7 +729,6 @@ private:
     bool solveResting()
     {
         restingContacts_.clear();
-        restingImages_.clear();
         restingBegin_.assign(states_.size() + 1, 0);
         for (int i = 0; i < int(states_.size()); ++i)
         {
@@ -762,17 +770,12 @@ public:
     {
         faces_ = std::move(faces);
         double size = 0;
-        for (const WallFace& f : faces_)
-        {
-            requireUnit(f.normal, "wall face normal");
-            Box box;
-            for (const Vector& p : f.points) box.include(p);
-            size += (box.upper - box.lower).norm();
-        }
         std::vector<Box> boxes(faces_.size());
         for (std::size_t f = 0; f < faces_.size(); ++f)
         {
+            requireUnit(faces_[f].normal, "wall face normal");
             for (const Vector& p : faces_[f].points) boxes[f].include(p);
+            size += (boxes[f].upper - boxes[f].lower).norm();
         }
         faceGrid_.build(faces_.empty() ? 1.0 : size/faces_.size(), boxes);
     }
@@ -831,7 +834,6 @@ public:
 
         const int n = bodies.size();
         states_.resize(n);
-        ids_.resize(n);
         for (int i = 0; i < n; ++i)
         {
             const Body& b = bodies[i];
@@ -843,7 +845,7 @@ public:
             checkSphere(s.sphere, "body");
             requireFinite(b.position, "body position");
             s.position = b.position;
-            ids_[i] = b.id;
+            s.id = b.id;
             s.time = 0;
             s.lastCollision = -1;
             s.count = 0;
