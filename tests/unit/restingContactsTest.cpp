@@ -12,16 +12,6 @@ using namespace hardSphereTest;
 
 namespace {
 
-Body bodyOf(Vector x, Vector u, double r, double m)
-{
-    Body b;
-    b.position = x;
-    b.velocity = u;
-    b.radius = r;
-    b.mass = m;
-    return b;
-}
-
 double totalEnergy(const std::vector<Sphere>& s)
 {
     double E = 0;
@@ -167,7 +157,7 @@ TEST(RestingContacts, ColumnOnAFloorComesToRestWithoutCollisions)
     std::vector<Body> column;
     for (int i = 0; i < 20; ++i)
     {
-        column.push_back(bodyOf(Vector(0.05, 0.05, r + 2*r*i), Vector(0, 0, -kick), r, m));
+        column.push_back(makeBody(Vector(0.05, 0.05, r + 2*r*i), Vector(0, 0, -kick), r, m));
         column.back().id = 100 + i;
     }
     StepResolver resolver;
@@ -229,8 +219,8 @@ TEST(RestingContacts, OverlapClearsWithoutAddingEnergy)
 {
     const double r = 0.001, m = 1e-5, dt = 1e-4, depth = 1e-7, u = 1e-4;
     std::vector<Body> pair = {
-        bodyOf(Vector(-r + depth/2, 0, 0), Vector(u/2, 0, 0), r, m),
-        bodyOf(Vector(r - depth/2, 0, 0), Vector(-u/2, 0, 0), r, m)};
+        makeBody(Vector(-r + depth/2, 0, 0), Vector(u/2, 0, 0), r, m),
+        makeBody(Vector(r - depth/2, 0, 0), Vector(-u/2, 0, 0), r, m)};
     StepResolver resolver;
     StepSettings s;
     s.pairLaw = {0.5, 0.3};

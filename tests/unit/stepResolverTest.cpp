@@ -11,18 +11,6 @@ using namespace hardSphereTest;
 
 namespace {
 
-Body makeBody(Vector x, Vector u, double r = 0.001, double m = 1e-6,
-              Vector w = Vector::Zero())
-{
-    Body b;
-    b.position = x;
-    b.velocity = u;
-    b.angularVelocity = w;
-    b.radius = r;
-    b.mass = m;
-    return b;
-}
-
 StepSettings settingsWith(double e, double f)
 {
     StepSettings s;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "closure.hpp"
+#include "stepResolver.hpp"
 
 #include <random>
 
@@ -20,6 +21,25 @@ inline Sphere makeSphere(double r, double m, Vector u, Vector w = Vector::Zero()
     s.velocity = u;
     s.angularVelocity = w;
     return s;
+}
+
+//- A body of the step resolver at x moving with u.
+inline hardSphere::Body makeBody
+(
+    Vector x,
+    Vector u,
+    double r = 0.001,
+    double m = 1e-6,
+    Vector w = Vector::Zero()
+)
+{
+    hardSphere::Body b;
+    b.position = x;
+    b.velocity = u;
+    b.angularVelocity = w;
+    b.radius = r;
+    b.mass = m;
+    return b;
 }
 
 //- Total linear momentum of a pair.
