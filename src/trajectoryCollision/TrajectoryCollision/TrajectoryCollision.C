@@ -578,6 +578,7 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
     scalarField packed(nPacked*cloud.size());
     vectorField halfKick(cloud.size());     // a dt/2 of each parcel
     std::vector<parcelType*> local(cloud.size());
+    scalar maxKick = 0;
     label n = 0;
     for (parcelType& p : cloud)
     {
@@ -598,6 +599,7 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
             gravity_
           ? vector(0.5*dt*g*(1 - rhoc[p.cell()]/p.rho()))
           : vector(Zero);
+        maxKick = max(maxKick, mag(halfKick[n]));
         const vector x = p.position();
         const vector w = p.U() + halfKick[n];
         const vector omega =
@@ -661,10 +663,8 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
     // gravity (with buoyancy) adds in two steps, 2 |a| dt
     if (automaticRestingSpeed_)
     {
-        scalar kick = 0;
-        for (const vector& k : halfKick) kick = max(kick, mag(k));
-        reduce(kick, maxOp<scalar>());
-        settings_.restingSpeed = 4*kick;
+        reduce(maxKick, maxOp<scalar>());
+        settings_.restingSpeed = 4*maxKick;
     }
 
     std::vector<hardSphere::BodyOutcome>& outcomes = outcomes_;
