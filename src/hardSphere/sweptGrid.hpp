@@ -229,6 +229,10 @@ public:
     //- The item's box changed: register it anew (old entries go stale).
     void move(int item, const Box& box)
     {
+        if (movedCellsOf_[item].empty())
+        {
+            movedItems_.push_back(item);    // listed once while it has entries
+        }
         for (const std::uint64_t c : movedCellsOf_[item])
         {
             auto& list = moved_[c];
@@ -237,7 +241,6 @@ public:
             list.pop_back();
         }
         movedCellsOf_[item].clear();
-        movedItems_.push_back(item);
         const Range r = rangeOf(box);
         if (count(r) > maxCellsPerItem)
         {
