@@ -42,8 +42,9 @@ foreach(class RestingContact InelasticCollapse ExtremeParameters Overlaps
     tc_solver_test(test_stability ${class})
 endforeach()
 
-# Decomposed runs (mpirun --oversubscribe), cyclic boundaries, restart
-foreach(class ParallelSerial Cyclic Restart)
+# Decomposed runs (mpirun --oversubscribe), cyclic boundaries, restart,
+# reordering of the cloud
+foreach(class ParallelSerial Cyclic Restart CloudOrder)
     tc_solver_test(test_parallel ${class})
     set_tests_properties(solver.${class} PROPERTIES LABELS "solver;parallel")
 endforeach()

@@ -17,6 +17,13 @@ through trajectoryCase.BoxCase with
     traj-norot      ... rotation false
     traj-single     ... ordered false
     traj-nowalls    ... no walls entry (walls by the rebound fallback)
+    traj-nosort     ... sortInterval 0 (the cloud is not reordered by cell)
+
+The parcels are listed in random order (as in a cloud that has been
+injected and mixed for a while, and unlike the lattice's order, which
+would favour the smallest size, whose lattice is complete): the stock
+tracking then reads the mesh and the parcels out of order, and the
+trajectory model reorders the cloud by cell every 10 steps (sortInterval).
 
 Solver time: the ExecutionTime (CPU) of the solver log, from the end of the
 first step to the end of the last (so without the mesh, the cloud set-up,
@@ -82,6 +89,7 @@ MODELS = {
     "traj-norot": ("trajectory", dict(TRAJ, rotation=False)),
     "traj-single": ("trajectory", dict(TRAJ, ordered=False)),
     "traj-nowalls": ("trajectory", {"e": E, "mu": MU}),
+    "traj-nosort": ("trajectory", dict(TRAJ, sortInterval=0)),
 }
 
 TRAJ_LINE = re.compile(r"trajectory: pair (\d+), wall (\d+), most events of one "
@@ -101,7 +109,7 @@ def scene(n, seed=1):
     L = m*a
     jitter = 0.5*(a - D) - 1e-6                 # keeps neighbours apart
     sites = [(i, j, k) for i in range(m) for j in range(m) for k in range(m)]
-    sites = rng.sample(sites, n) if len(sites) > n else sites
+    sites = rng.sample(sites, n)                # random order, every size
     s = U_RMS/math.sqrt(3)
     parcels = []
     for (i, j, k) in sites:

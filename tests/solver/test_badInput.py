@@ -78,6 +78,10 @@ class BadInput(unittest.TestCase):
         self.expectFatal("restingOverlap", {"e": 0.9, "mu": 0.3, "restingOverlap": -0.1},
                          ["restingOverlap = -0.1", "must be finite and >= 0"])
 
+    def test_negativeSortInterval(self):
+        self.expectFatal("sortInterval", {"e": 0.9, "mu": 0.3, "sortInterval": -2},
+                         ["sortInterval = -2", "must be >= 0"])
+
     def test_nParticleNotOne(self):
         def edit(case):
             path = os.path.join(case.path, "0", "lagrangian", "kinematicCloud", "nParticle")

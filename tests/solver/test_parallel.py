@@ -1,4 +1,5 @@
-"""Decomposed runs give the serial answer; cyclic boundaries; restart.
+"""Decomposed runs give the serial answer; cyclic boundaries; restart; the
+reordering of the cloud by cell (sortInterval) leaves the answer alone.
 
 Parallel runs use mpirun --oversubscribe (more ranks than the 2 cores of
 the test machine) and 'simple' slabs along x, so that the scenes below put
@@ -178,6 +179,56 @@ class Restart(unittest.TestCase):
                         for p, q in zip(ref, restarted))
             self.assertLess(worst, 1e-10, "nProcs %d" % n)
             print("RESULT restart_np%d max_difference=%g" % (n, worst))
+
+
+class CloudOrder(unittest.TestCase):
+    """The cloud reordered by cell in every step (sortInterval 1: each parcel
+    replaced by a copy) gives the states of a cloud never reordered
+    (sortInterval 0): positions, velocities, spins of a gas under gravity
+    with walls, in serial and on 2 ranks."""
+
+    @staticmethod
+    def descents(case, t, L):
+        """Fraction of consecutive parcels, in the order written at time t,
+        whose cell index (6 x 6 x 6 cells, x fastest) decreases."""
+        cells = []
+        with open(os.path.join(case.path, "parcels.dat")) as f:
+            for line in f:
+                v = line.split()
+                if v and not line.startswith("#") and abs(float(v[0]) - t) < 1e-9:
+                    i = [min(5, int(float(c) / L * 6)) for c in v[3:6]]
+                    cells.append(i[0] + 6 * (i[1] + 6 * i[2]))
+        return sum(b < a for a, b in zip(cells, cells[1:])) / (len(cells) - 1)
+
+    def test_sortedEveryStep(self):
+        parcels, L = Restart().scene()
+        base = {"e": 0.9, "mu": 0.3, "walls": {"walls": {"e": 0.8, "mu": 0.2}}}
+        for n in (1, 2):
+            runs, cases = {}, {}
+            for interval in (0, 1):
+                case = BoxCase(os.path.join(WORK, "CloudOrder%d_np%d" % (interval, n)),
+                               size=(L, L, L), cells=(6, 6, 6), deltaT=1e-4, endTime=0.01,
+                               writeInterval=25, coeffs=dict(base, sortInterval=interval),
+                               g=(0, 0, -9.81), forces=["gravity"])
+                runs[interval] = case.run(parcels, nProcs=n)
+                cases[interval] = case
+                self.assertIn("trajectory cloud order: " +
+                              ("by cell, every 1 steps" if interval else "as the cloud keeps it"),
+                              case.log)
+            if n == 1:
+                # the written order: by cell (as sorted at the start of the
+                # last step) with sorting, the scene's random order without
+                self.assertLess(self.descents(cases[1], 0.01, L), 0.1)
+                self.assertGreater(self.descents(cases[0], 0.01, L), 0.3)
+            worst = 0.0
+            self.assertEqual(sorted(runs[0]), sorted(runs[1]))
+            for t in runs[0]:
+                self.assertEqual(len(runs[0][t]), len(parcels))
+                for p, q in zip(runs[0][t], runs[1][t]):
+                    self.assertEqual((p.origProc, p.origId), (q.origProc, q.origId))
+                    worst = max(worst, dist(p.x, q.x) / R, dist(p.U, q.U), R * dist(p.omega, q.omega))
+            self.assertLess(worst, 1e-10, "nProcs %d" % n)
+            print("RESULT cloudOrder_np%d max_difference=%g" % (n, worst))
 
 
 if __name__ == "__main__":

@@ -112,7 +112,7 @@ void Foam::TrajectoryCollision<CloudType>::readCoeffs()
         ({
             "e", "mu", "walls", "rotation", "ordered",
             "maxEventsPerParcel", "contactDuration", "restingSpeed",
-            "restingOverlap", "erosion"
+            "restingOverlap", "sortInterval", "erosion"
         }),
         context
     );
@@ -147,6 +147,15 @@ void Foam::TrajectoryCollision<CloudType>::readCoeffs()
             << "restingOverlap = " << settings_.restingOverlap << " in "
             << context << " must be finite and >= 0 (a fraction of the"
             << " radius)" << exit(FatalIOError);
+    }
+
+    sortInterval_ = dict.lookupOrDefault<label>("sortInterval", 10);
+    if (sortInterval_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "sortInterval = " << sortInterval_ << " in " << context
+            << " must be >= 0 (steps between reorderings of the cloud by"
+            << " cell; 0 switches it off)" << exit(FatalIOError);
     }
 
     if (settings_.maxEventsPerBody < 1)
@@ -552,6 +561,41 @@ void Foam::TrajectoryCollision<CloudType>::openOutputFile() const
 
 
 template<class CloudType>
+void Foam::TrajectoryCollision<CloudType>::sortCloud(CloudType& cloud) const
+{
+    // Counting sort of the parcels by cell
+    const label nCells = cloud.mesh().nCells();
+    labelList start(nCells + 1, Zero);
+    for (const parcelType& p : cloud)
+    {
+        ++start[p.cell() + 1];
+    }
+    for (label c = 0; c < nCells; ++c)
+    {
+        start[c + 1] += start[c];
+    }
+    std::vector<parcelType*> byCell(cloud.size());
+    for (parcelType& p : cloud)
+    {
+        byCell[start[p.cell()]++] = &p;
+    }
+
+    // The copies are allocated one after the other, in cell order, and
+    // appended; then the originals go. (No pointer to a parcel is held
+    // across this: the cloud's cellOccupancy, if used, is rebuilt after
+    // the track, before the collision models use it.)
+    for (const parcelType* p : byCell)
+    {
+        cloud.addParticle(new parcelType(*p));
+    }
+    for (parcelType* p : byCell)
+    {
+        cloud.deleteParticle(*p);
+    }
+}
+
+
+template<class CloudType>
 void Foam::TrajectoryCollision<CloudType>::resolveStep() const
 {
     using namespace trajectoryCollisionDetail;
@@ -564,6 +608,17 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
     // before the first velocity half-step: the parcels are changed here.
     CloudType& cloud = const_cast<CloudType&>(this->owner());
     const scalar dt = cloud.db().time().deltaTValue();
+
+    // Large clouds are read in cell order (mesh and parcels in memory)
+    if
+    (
+        sortInterval_ > 0
+     && (!sorted_ || cloud.db().time().timeIndex() % sortInterval_ == 0)
+    )
+    {
+        sortCloud(cloud);
+        sorted_ = true;
+    }
 
     // Gravity (with buoyancy, as the gravity force applies it) acts during
     // the track: the paths are predicted with the mean velocity of the step,
@@ -735,6 +790,8 @@ Foam::TrajectoryCollision<CloudType>::TrajectoryCollision
     wallLawNames_(),
     resolver_(),
     lastTimeIndex_(-1),
+    sortInterval_(10),
+    sorted_(false),
     stepCpu_(0),
     totals_(),
     stepStats_(),
@@ -807,6 +864,15 @@ Foam::TrajectoryCollision<CloudType>::TrajectoryCollision
         Info<< "off (restingSpeed 0)";
     }
     Info<< nl;
+    Info<< "    trajectory cloud order: ";
+    if (sortInterval_ > 0)
+    {
+        Info<< "by cell, every " << sortInterval_ << " steps" << nl;
+    }
+    else
+    {
+        Info<< "as the cloud keeps it (sortInterval 0)" << nl;
+    }
     Info<< "    trajectory paths: predicted with "
         << (gravity_ ? "the mean velocity of the step under gravity (U + g dt/2)"
                      : "the velocity at the start of the step") << nl;
@@ -854,6 +920,8 @@ Foam::TrajectoryCollision<CloudType>::TrajectoryCollision
     wallLawNames_(cm.wallLawNames_),
     resolver_(cm.resolver_),
     lastTimeIndex_(cm.lastTimeIndex_),
+    sortInterval_(cm.sortInterval_),
+    sorted_(cm.sorted_),
     stepCpu_(cm.stepCpu_),
     totals_(cm.totals_),
     stepStats_(cm.stepStats_),

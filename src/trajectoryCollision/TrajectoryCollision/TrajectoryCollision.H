@@ -87,6 +87,14 @@ Usage
                             //   step is left to the next step's resting
                             //   solution (no collision) while the overlap
                             //   it leaves is within this fraction of r
+        sortInterval 10;    // optional, default 10; 0 switches it off:
+                            //   every this many steps (and at the first
+                            //   step of a run) the cloud's parcels are
+                            //   reordered by cell, in the list and in
+                            //   memory, so that the model and the stock
+                            //   tracking read the mesh and the parcels in
+                            //   order (large clouds; no effect on results
+                            //   beyond round-off)
         erosion             // optional: erosion from this model's impacts
         {
             patches (elbowWall);      // patch names or regexes (in walls)
@@ -161,6 +169,12 @@ class TrajectoryCollision
 
         //- Time index of the last resolved step
         mutable label lastTimeIndex_;
+
+        //- Steps between reorderings of the cloud by cell (0: never)
+        label sortInterval_;
+
+        //- Has the cloud been reordered in this run?
+        mutable bool sorted_;
 
         //- CPU time of the model in the last step [s]
         mutable scalar stepCpu_;
@@ -243,6 +257,10 @@ class TrajectoryCollision
         (
             const std::vector<hardSphere::Body>& bodies
         ) const;
+
+        //- Reorder the cloud by cell, in its list and in memory: each
+        //  parcel is replaced by a copy, the copies allocated in cell order
+        void sortCloud(CloudType& cloud) const;
 
         //- Resolve this step's collisions and set U, f, angularMomentum
         void resolveStep() const;
