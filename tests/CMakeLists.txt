@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
 include(GoogleTest)
 
 # Unit tests of the physics core: milliseconds each.
@@ -11,7 +12,7 @@ add_executable(hardSphereTests
     unit/erosionTest.cpp
     unit/referenceTest.cpp
 )
-target_link_libraries(hardSphereTests PRIVATE hardSphere GTest::gtest_main)
+target_link_libraries(hardSphereTests PRIVATE hardSphere GTest::gtest_main Threads::Threads)
 gtest_discover_tests(hardSphereTests PROPERTIES LABELS "unit")
 
 # Tests through the real solver: each runs OpenFOAM cases (seconds each) and

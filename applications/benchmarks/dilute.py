@@ -33,11 +33,16 @@ per-step times to the none model's, "total" the whole ExecutionTime (CPU,
 with the set-up and the first step).
 
     /usr/bin/python3 applications/benchmarks/dilute.py [--sizes 1e3 1e4]
-        [--large] [--steps S] [--pair-all] [--models m1 m2 ..] [--work DIR]
+        [--large] [--steps S] [--repeat R] [--pair-all] [--models m1 m2 ..]
+        [--work DIR]
 
-Default sizes 1e3 1e4 (1e5 added by --large); default steps: max(20, 5e5/N)
-so that every size has at least 5e5 parcel-steps (the ExecutionTime has a
-resolution of 0.01 s).
+Each case runs R times (default 3; pairCollision once) and the fastest
+run counts: single runs scatter by +-30% on a shared virtual machine.
+
+Default sizes 1e3 1e4 (1e5 added by --large); default steps: max(20, 2e6/N)
+so that every size has at least 2e6 parcel-steps (the ExecutionTime has a
+resolution of 0.01 s, and short runs scatter on a shared machine), except
+pairCollision: at most 500 steps (it is ~200x slower).
 
 Prints a markdown table. Standard library only.
 """
@@ -128,7 +133,7 @@ def check_scene(parcels, L):
             raise RuntimeError("parcel outside the box: %r" % (p,))
 
 
-def run(name, n, steps, parcels, L, work):
+def run(name, n, steps, parcels, L, work, repeat=1):
     model, coeffs = MODELS[name]
     cells = max(1, int(round(L/CELL)))
     case = tc.BoxCase(
@@ -139,8 +144,16 @@ def run(name, n, steps, parcels, L, work):
         patchInteraction=REBOUND, forces=())
     case.write(parcels)
     case.prepare()
-    case.solve()
-    log = case.log
+    # the fastest of repeat runs counts (its log gives every figure)
+    best = None
+    for _ in range(repeat):
+        case.solve()
+        ex = [float(x) for x in EXEC.findall(case.log)]
+        perStep = (ex[-1] - ex[0])/(steps - 1) if len(ex) == steps else 0
+        if best is None or perStep < best[0]:
+            best = (perStep, case.log, case.runTime)
+    log = best[1]
+    case.runTime = best[2]
     ex = [float(x) for x in EXEC.findall(log)]
     if len(ex) != steps:
         raise RuntimeError("%s: %d ExecutionTime lines for %d steps"
@@ -170,11 +183,14 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--sizes", nargs="+", type=float)
     ap.add_argument("--large", action="store_true", help="add N = 1e5")
-    ap.add_argument("--steps", type=int, help="steps (default max(20, 5e5/N))")
+    ap.add_argument("--steps", type=int, help="steps (default max(20, 2e6/N); pairCollision at most 500)")
     ap.add_argument("--pair-all", action="store_true",
                     help="pairCollision at every size (default: smallest)")
     ap.add_argument("--models", nargs="+", choices=list(MODELS),
                     default=list(MODELS))
+    ap.add_argument("--repeat", type=int, default=3,
+                    help="runs of each case; the fastest counts (default 3, "
+                         "pairCollision 1)")
     ap.add_argument("--work", default=os.path.join(tempfile.gettempdir(),
                                                    "trajectoryDiluteBench"))
     args = ap.parse_args()
@@ -186,7 +202,7 @@ def main():
 
     rows = []
     for n in sizes:
-        steps = args.steps or max(20, int(math.ceil(5e5/n)))
+        steps = args.steps or max(20, int(math.ceil(2e6/n)))
         t0 = time.time()
         parcels, L = scene(n)
         check_scene(parcels, L)
@@ -197,7 +213,10 @@ def main():
         for name in args.models:
             if name == "pairCollision" and not args.pair_all and n != sizes[0]:
                 continue
-            r = run(name, n, steps, parcels, L, args.work)
+            r = run(name, n,
+                    min(steps, 500) if name == "pairCollision" and not args.steps else steps,
+                    parcels, L, args.work,
+                    1 if name == "pairCollision" else args.repeat)
             if name == "none":
                 base = (r["perStep"], r["total"])
             r["ratio"] = r["perStep"]/base[0] if base and base[0] else None

@@ -6,10 +6,11 @@ ExecutionTime from the end of the first step to the end of the last) and
 the speedups.
 
     source etc/bashrc && /usr/bin/python3 applications/benchmarks/parallel.py
-        [--size 1e5] [--steps 20] [--work DIR]
+        [--size 1e5] [--steps 20] [--repeat 3] [--work DIR]
 
-Measure on an otherwise idle machine: the speedup of 2 ranks needs both
-cores.
+Each case runs --repeat times (default 3) and the fastest run counts: on
+a shared virtual machine single runs scatter by +-30%. Measure on an
+otherwise idle machine: the speedup of 2 ranks needs both cores.
 """
 
 import argparse
@@ -24,7 +25,7 @@ import dilute  # noqa: E402
 import trajectoryCase as tc  # noqa: E402
 
 
-def run(model, n, steps, parcels, L, nProcs, work):
+def run(model, n, steps, parcels, L, nProcs, work, repeat=1):
     name, coeffs = dilute.MODELS[model]
     cells = max(1, int(round(L/dilute.CELL)))
     case = tc.BoxCase(
@@ -34,26 +35,32 @@ def run(model, n, steps, parcels, L, nProcs, work):
         patchInteraction=dilute.REBOUND)
     case.write(parcels)
     case.prepare()
-    if nProcs > 1:
-        case.solveParallel(nProcs, reconstruct=False)
-    else:
-        case.solve()
-    ex = [float(x) for x in dilute.EXEC.findall(case.log)]
-    return (ex[-1] - ex[0])/(len(ex) - 1)
+    best = None
+    for _ in range(repeat):
+        if nProcs > 1:
+            case.solveParallel(nProcs, reconstruct=False)
+        else:
+            case.solve()
+        ex = [float(x) for x in dilute.EXEC.findall(case.log)]
+        perStep = (ex[-1] - ex[0])/(len(ex) - 1)
+        best = perStep if best is None else min(best, perStep)
+    return best
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--size", type=float, default=1e5)
     ap.add_argument("--steps", type=int, default=20)
+    ap.add_argument("--repeat", type=int, default=3,
+                    help="runs of each case; the fastest counts (default 3)")
     ap.add_argument("--work", default=os.path.join(tempfile.gettempdir(), "trajectoryParallelBench"))
     args = ap.parse_args()
     n = int(args.size)
     parcels, L = dilute.scene(n)
     rows = []
     for model in ("none", "trajectory"):
-        t1 = run(model, n, args.steps, parcels, L, 1, args.work)
-        t2 = run(model, n, args.steps, parcels, L, 2, args.work)
+        t1 = run(model, n, args.steps, parcels, L, 1, args.work, args.repeat)
+        t2 = run(model, n, args.steps, parcels, L, 2, args.work, args.repeat)
         rows.append((model, t1, t2))
     print("| N | model | 1 rank [ms/step] | 2 ranks [ms/step] | speedup |")
     print("|---:|---|---:|---:|---:|")

@@ -34,6 +34,8 @@
 #include "sweptGrid.hpp"
 #include "wallContact.hpp"
 
+#include <functional>
+#include <optional>
 #include <queue>
 #include <unordered_map>
 
@@ -137,7 +139,6 @@ public:
     //  leave, restingSpeed*dt/1000, is cleared in the next steps)
     static constexpr double restingPrecision = 1e-3;
 
-private:
     //- A predicted contact. partner >= 0: pair with that body;
     //  partner < 0: wall face (-partner - 1).
     struct Event
@@ -152,6 +153,23 @@ private:
 
         bool operator>(const Event& other) const { return time > other.time; }
     };
+
+    //- Resolvers that resolve the same step side by side (one per MPI
+    //  rank, each with all the bodies) may share the start of the step:
+    //  this one predicts the first contacts of bodies [first, last) only,
+    //  and counts their overlaps with walls, and exchange() must replace
+    //  its events by those of all the bodies, in the order of the bodies
+    //  (the shares' events concatenated in the order of their ranges), and
+    //  its count by the sum. The step's result is then the same, bit for
+    //  bit, as without sharing.
+    struct Share
+    {
+        int first = 0;
+        int last = 0;
+        std::function<void(std::vector<Event>& events, long& wallOverlaps)> exchange;
+    };
+
+private:
 
     //- A body during the step: where it is at its own local time.
     struct State
@@ -178,6 +196,11 @@ private:
     SweptGrid bodyGrid_;
     std::priority_queue<Event, std::vector<Event>, std::greater<Event>> queue_;
     std::vector<Event> singlePass_;
+
+    //- The first predictions, collected before they are scheduled (and
+    //  exchanged, when the start of the step is shared)
+    bool collecting_ = false;
+    std::vector<Event> collected_;
     std::vector<RestingContact> restingContacts_;
     double restingFloor_ = 0;
 
@@ -333,7 +356,11 @@ private:
 
     void schedule(const Event& event)
     {
-        if (settings_->ordered)
+        if (collecting_)
+        {
+            collected_.push_back(event);
+        }
+        else if (settings_->ordered)
         {
             queue_.push(event);
         }
@@ -803,14 +830,16 @@ public:
         return inside;
     }
 
-    //- Resolve the collisions of one step of length dt.
+    //- Resolve the collisions of one step of length dt (the start of the
+    //  step shared with other resolvers when share is given, see Share).
     StepStatistics resolve
     (
         const std::vector<Body>& bodies,
         double dt,
         const StepSettings& settings,
         std::vector<BodyOutcome>& outcomes,
-        std::vector<WallImpact>* impacts = nullptr
+        std::vector<WallImpact>* impacts = nullptr,
+        const Share* share = nullptr
     )
     {
         requirePositive(dt, "time step");
@@ -852,13 +881,17 @@ public:
             s.events = 0;
         }
 
+        // This resolver's share of the start of the step: all, or a range
+        const int first = share ? std::max(0, share->first) : 0;
+        const int last = share ? std::min(n, share->last) : n;
+
         // The end-of-step check of the previous step: bodies inside a wall
         if (!faces_.empty())
         {
-            for (const State& st : states_)
+            for (int i = first; i < last; ++i)
             {
                 stats_.wallOverlaps +=
-                    insideWall(st.position, st.sphere.radius, 1e-6);
+                    insideWall(states_[i].position, states_[i].sphere.radius, 1e-6);
             }
         }
 
@@ -890,9 +923,22 @@ public:
             bodyGrid_.build(cellSizeFor(bodies), boxes);
         }
 
-        for (int i = 0; i < n; ++i)
+        // The first predictions: collected in the order of the bodies (and
+        // exchanged with the other shares), then scheduled in that order
+        collected_.clear();
+        collecting_ = true;
+        for (int i = first; i < last; ++i)
         {
             predict(i, 0, true);
+        }
+        collecting_ = false;
+        if (share)
+        {
+            share->exchange(collected_, stats_.wallOverlaps);
+        }
+        for (const Event& e : collected_)
+        {
+            schedule(e);
         }
 
         if (settings.ordered)

@@ -6,6 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
 using namespace hardSphere;
 using namespace hardSphereTest;
 
@@ -389,4 +393,94 @@ TEST(StepResolver, TouchingLatticeWithRoundOffDoesNotChatter)
     const auto real = resolver.resolve(bodies, dt, settingsWith(0.85, 0.5), out);
     EXPECT_GT(real.pairCollisions, 0);
     EXPECT_LT(real.pairCollisions, 1000);
+}
+
+// Resolvers sharing the start of the step (as MPI ranks do: each predicts
+// the first contacts of its own bodies, the predictions are exchanged):
+// every share ends the step with the states of one resolver alone, bit for
+// bit, ordered and single pass, with walls, wall overlaps and gravity-free
+// collisions of a gas; here three shares in three threads.
+TEST(StepResolver, SharedStartGivesTheSameStepBitForBit)
+{
+    const double L = 0.02, r = 0.0005, dt = 2e-4;
+    constexpr int nShares = 3;
+    for (const bool ordered : {true, false})
+    {
+        std::vector<Body> bodies = randomGas(150, L, r, 7);
+        bodies[0].position.x() = 0.5*r;                 // inside the wall x = 0
+        bodies[1].position.z() = L - 0.7*r;             // inside the wall z = L
+        StepSettings settings = settingsWith(0.8, 0.3);
+        settings.ordered = ordered;
+        const std::vector<WallFace> walls =
+            boxWalls(Vector::Zero(), Vector::Constant(L));
+
+        StepResolver alone;
+        alone.setWalls(walls);
+        std::vector<StepResolver> shared(nShares);
+        for (StepResolver& s : shared) s.setWalls(walls);
+
+        long collisions = 0, overlaps = 0;
+        for (int step = 0; step < 20; ++step)
+        {
+            std::vector<BodyOutcome> expected;
+            const StepStatistics stats = alone.resolve(bodies, dt, settings, expected);
+            collisions += stats.pairCollisions + stats.wallCollisions;
+            overlaps += stats.wallOverlaps;
+
+            // The meeting point of the shares' exchange
+            std::mutex mutex;
+            std::condition_variable arrivedAll;
+            int arrived = 0;
+            std::vector<std::vector<StepResolver::Event>> events(nShares);
+            std::vector<long> counts(nShares);
+
+            std::vector<std::vector<BodyOutcome>> outcomes(nShares);
+            std::vector<StepStatistics> shareStats(nShares);
+            std::vector<std::thread> threads;
+            const int n = bodies.size();
+            for (int k = 0; k < nShares; ++k)
+            {
+                threads.emplace_back([&, k]
+                {
+                    StepResolver::Share share;
+                    share.first = k*n/nShares;
+                    share.last = (k + 1)*n/nShares;
+                    share.exchange = [&, k](std::vector<StepResolver::Event>& mine, long& count)
+                    {
+                        std::unique_lock<std::mutex> lock(mutex);
+                        events[k] = mine;
+                        counts[k] = count;
+                        if (++arrived == nShares) arrivedAll.notify_all();
+                        arrivedAll.wait(lock, [&] { return arrived == nShares; });
+                        mine.clear();
+                        count = 0;
+                        for (int s = 0; s < nShares; ++s)
+                        {
+                            mine.insert(mine.end(), events[s].begin(), events[s].end());
+                            count += counts[s];
+                        }
+                    };
+                    shareStats[k] = shared[k].resolve(bodies, dt, settings, outcomes[k],
+                                                      nullptr, &share);
+                });
+            }
+            for (std::thread& t : threads) t.join();
+
+            for (int k = 0; k < nShares; ++k)
+            {
+                EXPECT_EQ(shareStats[k].pairCollisions, stats.pairCollisions);
+                EXPECT_EQ(shareStats[k].wallCollisions, stats.wallCollisions);
+                EXPECT_EQ(shareStats[k].wallOverlaps, stats.wallOverlaps);
+                for (int i = 0; i < n; ++i)
+                {
+                    EXPECT_EQ(outcomes[k][i].displacement, expected[i].displacement);
+                    EXPECT_EQ(outcomes[k][i].velocity, expected[i].velocity);
+                    EXPECT_EQ(outcomes[k][i].angularVelocity, expected[i].angularVelocity);
+                }
+            }
+            applyOutcomes(bodies, expected);
+        }
+        EXPECT_GT(collisions, 50) << "ordered " << ordered;
+        EXPECT_GT(overlaps, 0) << "ordered " << ordered;
+    }
 }

@@ -61,6 +61,86 @@ static scalar threadCpuTime()
 //- Number of scalars packed per parcel: x, U, omega, r, m, origProc, origId
 static const label nPacked = 13;
 
+//- Every processor's field on every processor: all[Pstream::myProcNo()]
+//  is sent to each of the others, theirs received in its place
+inline void allGather(List<scalarField>& all)
+{
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+    const label me = Pstream::myProcNo();
+    List<scalarField> send(Pstream::nProcs());
+    forAll(send, proci)
+    {
+        if (proci != me)
+        {
+            send[proci] = all[me];
+        }
+    }
+    List<scalarField> received;
+    Pstream::exchange<scalarField, scalar>(send, received);
+    forAll(received, proci)
+    {
+        if (proci != me)
+        {
+            all[proci].transfer(received[proci]);
+        }
+    }
+}
+
+//- Scalars per predicted event: time, body, partner, the two counts,
+//  normal, image
+static const label nEventPacked = 9;
+
+//- The exchange of the first predictions between the processors (each
+//  predicts its own parcels, see hardSphere::StepResolver::Share)
+inline void exchangePredictions
+(
+    std::vector<hardSphere::StepResolver::Event>& events,
+    long& wallOverlaps
+)
+{
+    List<scalarField> all(Pstream::nProcs());
+    scalarField& mine = all[Pstream::myProcNo()];
+    mine.setSize(nEventPacked*events.size());
+    label k = 0;
+    for (const hardSphere::StepResolver::Event& e : events)
+    {
+        mine[k++] = e.time;
+        mine[k++] = e.body;
+        mine[k++] = e.partner;
+        mine[k++] = e.bodyCount;
+        mine[k++] = e.partnerCount;
+        mine[k++] = e.normal.x();
+        mine[k++] = e.normal.y();
+        mine[k++] = e.normal.z();
+        mine[k++] = e.image;
+    }
+    allGather(all);
+
+    events.clear();
+    for (const scalarField& q : all)
+    {
+        for (label i = 0; i < q.size(); i += nEventPacked)
+        {
+            hardSphere::StepResolver::Event e;
+            e.time = q[i];
+            e.body = static_cast<int>(q[i + 1]);
+            e.partner = static_cast<int>(q[i + 2]);
+            e.bodyCount = static_cast<unsigned>(q[i + 3]);
+            e.partnerCount = static_cast<unsigned>(q[i + 4]);
+            e.normal = hardSphere::Vector(q[i + 5], q[i + 6], q[i + 7]);
+            e.image = static_cast<int>(q[i + 8]);
+            events.push_back(e);
+        }
+    }
+
+    label count = wallOverlaps;
+    reduce(count, sumOp<label>());
+    wallOverlaps = count;
+}
+
 } // End namespace trajectoryCollisionDetail
 } // End namespace Foam
 
@@ -678,11 +758,7 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
     // Every processor resolves the whole step (see Description)
     List<scalarField> allPacked(Pstream::nProcs());
     allPacked[Pstream::myProcNo()].transfer(packed);
-    if (Pstream::parRun())
-    {
-        Pstream::gatherList(allPacked);
-        Pstream::scatterList(allPacked);
-    }
+    allGather(allPacked);
 
     std::vector<hardSphere::Body>& bodies = bodies_;    // memory reused
     bodies.clear();
@@ -726,10 +802,17 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
     try
     {
         impacts_.clear();
+        // In parallel, each processor predicts the first contacts of its
+        // own parcels, and the predictions are exchanged
+        hardSphere::StepResolver::Share share;
+        share.first = myStart;
+        share.last = myStart + n;
+        share.exchange = exchangePredictions;
         stepStats_ = resolver_.resolve
         (
             bodies, dt, settings_, outcomes,
-            impactsPtr_.valid() ? &impacts_ : nullptr
+            impactsPtr_.valid() ? &impacts_ : nullptr,
+            Pstream::parRun() ? &share : nullptr
         );
     }
     catch (const hardSphere::InputError& err)

@@ -38,7 +38,12 @@ Description
 
     In parallel runs the parcels of all processors are gathered and every
     processor resolves the same step, so that decomposed runs give the
-    serial answer; each applies the outcome to its own parcels.
+    serial answer; each predicts the first contacts of its own parcels (the
+    predictions are exchanged) and applies the outcome to its own parcels.
+
+    Every sortInterval steps the cloud is reordered by cell (each parcel is
+    replaced by a copy, the copies allocated in cell order), so that the
+    model and the stock tracking read the mesh and the parcels in order.
 
     Log, every step (one line):
     \verbatim
