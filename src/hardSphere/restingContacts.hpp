@@ -18,15 +18,22 @@
 //            to zero (sticking) or slides at the Coulomb limit.
 //
 // Projected Gauss-Seidel on the accumulated impulses: every update of one
-// contact lowers the kinetic energy (a projection onto a convex set); the
-// conjugate steps that accelerate it (NNCG, below) carry no such guarantee
-// one by one. Contacts still approaching when it stops are left to the
+// contact is a projection onto its constraint set (Jn >= 0, |Jt| <= f Jn);
+// with friction the set moves with Jn, so that the kinetic energy is not
+// monotone sweep by sweep (rises of 1e-10 of it near convergence), and the
+// conjugate steps that accelerate it (NNCG, below) carry no guarantee
+// either. Contacts still approaching when it stops are left to the
 // binary collisions of the step.
 // The impulses a contact carried in the previous step are the first guess
 // (warm start, as Box2D): the weight of a deep bed is carried from the first
 // sweep instead of diffusing through it over hundreds. A warm start that
 // would end with more energy than the contacts began with is discarded and
-// the solution made again from zero impulses.
+// the solution made again from zero impulses; a solution from zero that
+// ends with more (the conjugate steps) is made again by plain Gauss-Seidel,
+// and if that too ends with more, the velocities are left as they were and
+// the step's binary collisions take the contacts. So the resting contacts
+// never add kinetic energy (in the frame of the walls; walls moving apart
+// may do work, and are not guarded).
 //
 // Conventions as the closure (closure.hpp): n from body 1 to body 2,
 // G0 = u1 - u2, Gc = G0 + r1 w1 x n + r2 w2 x n; a wall is body 2 with
@@ -75,6 +82,8 @@ struct RestingSolution
     int iterations = 0;        //!< sweeps made
     double residual = 0;       //!< largest velocity correction of the last sweep
     double energyDissipated = 0;
+    bool plain = false;        //!< redone by plain Gauss-Seidel (energy guard)
+    bool unsolved = false;     //!< left to the collisions (energy guard)
 };
 
 namespace detail {
@@ -188,7 +197,9 @@ inline double relax(RestingContact& c, Sphere& s1, Sphere* s2)
 //  Gauss-Seidel carries a load through a chain of N contacts in ~N^2 sweeps,
 //  this in ~N (a column of 20 on a floor to 1e-12 of its speed: 3142
 //  sweeps of Gauss-Seidel, 247 of this). It ends with a Gauss-Seidel sweep:
-//  the impulses returned are projected (Jn >= 0, |Jt| <= f Jn).
+//  the impulses returned are projected (Jn >= 0, |Jt| <= f Jn). With
+//  accelerate false: plain projected Gauss-Seidel, whose every step lowers
+//  the kinetic energy.
 template<class SphereOf>
 void sweep
 (
@@ -196,7 +207,8 @@ void sweep
     SphereOf& sphereOf,
     double tolerance,
     int maxSweeps,
-    RestingSolution& solution
+    RestingSolution& solution,
+    bool accelerate = true
 )
 {
     struct Impulse
@@ -222,6 +234,10 @@ void sweep
         if (largest <= tolerance || pass + 1 == maxSweeps)
         {
             break;
+        }
+        if (!accelerate)
+        {
+            continue;
         }
 
         // The change of this sweep, and the conjugate step
@@ -300,7 +316,37 @@ RestingSolution solveRestingContacts
         return E;
     };
 
+    // The energy guards below compare the kinetic energy in the frame of
+    // the walls (pair contacts conserve momentum: their energy change is
+    // the same in any frame), which needs the walls to move alike; walls
+    // moving apart may do work, and then there is no guard.
+    Vector frame = Vector::Zero();
+    bool guarded = true;
+    bool firstWall = true;
+    for (const RestingContact& c : contacts)
+    {
+        if (!c.wall()) continue;
+        if (firstWall) frame = c.wallVelocity;
+        guarded = guarded && c.wallVelocity == frame;
+        firstWall = false;
+    }
+    auto frameEnergy = [&]()
+    {
+        double E = 0;
+        for (int i : bodies)
+        {
+            Sphere s = sphereOf(i);
+            s.velocity -= frame;
+            E += kineticEnergy(s);
+        }
+        return E;
+    };
+
     const double before = bodyEnergy();
+    const double beforeInFrame = frameEnergy();
+    // more than round-off above the start (an overlap cleared at the
+    // approach speed ends with the energy it began with)
+    auto rose = [&]() { return frameEnergy() > beforeInFrame*(1 + 1e-12); };
 
     for (RestingContact& c : contacts)
     {
@@ -310,8 +356,24 @@ RestingSolution solveRestingContacts
         );
     }
 
-    // The warm start: apply the impulses the contacts bring
+    // The step's own velocities, to start again from
     std::vector<Sphere> saved;
+    saved.reserve(bodies.size());
+    for (int i : bodies) saved.push_back(sphereOf(i));
+    auto startAgain = [&]()
+    {
+        for (std::size_t k = 0; k < bodies.size(); ++k)
+        {
+            sphereOf(bodies[k]) = saved[k];
+        }
+        for (RestingContact& c : contacts)
+        {
+            c.normalImpulse = 0;
+            c.tangentImpulse = Vector::Zero();
+        }
+    };
+
+    // The warm start: apply the impulses the contacts bring
     bool warm = false;
     for (const RestingContact& c : contacts)
     {
@@ -319,7 +381,6 @@ RestingSolution solveRestingContacts
     }
     if (warm)
     {
-        for (int i : bodies) saved.push_back(sphereOf(i));
         for (const RestingContact& c : contacts)
         {
             Sphere* partner = c.wall() ? nullptr : &sphereOf(c.partner);
@@ -332,19 +393,27 @@ RestingSolution solveRestingContacts
 
     detail::sweep(contacts, sphereOf, tolerance, maxSweeps, solution);
 
-    if (warm && bodyEnergy() > before)
+    if (guarded && warm && rose())
     {
         // A bad guess: start again from the step's own velocities
-        for (std::size_t k = 0; k < bodies.size(); ++k)
-        {
-            sphereOf(bodies[k]) = saved[k];
-        }
-        for (RestingContact& c : contacts)
-        {
-            c.normalImpulse = 0;
-            c.tangentImpulse = Vector::Zero();
-        }
+        startAgain();
         detail::sweep(contacts, sphereOf, tolerance, maxSweeps, solution);
+    }
+    if (guarded && rose())
+    {
+        // The conjugate steps added energy (they carry no guarantee):
+        // plain Gauss-Seidel, each update of which is a projection
+        startAgain();
+        detail::sweep(contacts, sphereOf, tolerance, maxSweeps, solution, false);
+        solution.plain = true;
+    }
+    if (guarded && rose())
+    {
+        // Still more (the Coulomb disc moves with the normal impulse, so
+        // even plain sweeps are not monotone in energy): no solution; the
+        // step's binary collisions take these contacts
+        startAgain();
+        solution.unsolved = true;
     }
 
     for (const RestingContact& c : contacts)

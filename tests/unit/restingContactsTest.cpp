@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 using namespace hardSphere;
 using namespace hardSphereTest;
 
@@ -124,6 +126,59 @@ TEST(RestingContacts, ClusterConservesMomentumAndDissipates)
         EXPECT_GE(c.normalImpulse, 0);
         EXPECT_LE(c.tangentImpulse.norm(), c.friction*c.normalImpulse*(1 + 1e-12));
     }
+}
+
+// The energy guard: whatever the sweeps do (NNCG, plain Gauss-Seidel, cut
+// short by the sweep cap), the solution never ends with more kinetic energy
+// than the contacts began with: 300 random lattice clusters (masses,
+// velocities, spins, friction 0..1, speculative and overlap targets), 1 to
+// 60 sweeps, with and without a warm start.
+TEST(RestingContacts, EnergyGuardNeverEndsAboveTheStart)
+{
+    RandomPairs random(11);
+    const int side = 3, n = side*side*side;
+    int plain = 0, unsolved = 0;
+    for (int trial = 0; trial < 300; ++trial)
+    {
+        std::vector<Sphere> spheres;
+        for (int i = 0; i < n; ++i)
+        {
+            spheres.push_back(makeSphere(0.002, random.uniform(2e-5, 1e-4),
+                                         random.vector(0.01), random.vector(5.0)));
+        }
+        auto index = [&](int i, int j, int k) { return i + side*(j + side*k); };
+        std::vector<RestingContact> contacts;
+        for (int i = 0; i < side; ++i)
+            for (int j = 0; j < side; ++j)
+                for (int k = 0; k < side; ++k)
+                    for (int axis = 0; axis < 3; ++axis)
+                    {
+                        int next[3] = {i, j, k};
+                        if (++next[axis] == side) continue;
+                        RestingContact c;
+                        c.body = index(i, j, k);
+                        c.partner = index(next[0], next[1], next[2]);
+                        c.normal = Vector::Unit(axis);
+                        c.friction = random.uniform(0, 1);
+                        // a gap closing (> 0) or an overlap clearing (< 0)
+                        c.targetApproach = random.uniform(-0.003, 0.003);
+                        if (trial % 2)      // warm start: a random guess
+                        {
+                            c.normalImpulse = random.uniform(0, 1e-6);
+                        }
+                        contacts.push_back(c);
+                    }
+        const double E0 = totalEnergy(spheres);
+        const auto solution = solveRestingContacts(
+            contacts, [&](int i) -> Sphere& { return spheres[i]; }, true, 1e-9,
+            1 + trial % 60);
+        plain += solution.plain;
+        unsolved += solution.unsolved;
+        EXPECT_LE(totalEnergy(spheres), E0) << "trial " << trial;
+        EXPECT_NEAR(solution.energyDissipated, E0 - totalEnergy(spheres), 1e-15);
+    }
+    std::printf("RESULT energy guard: plain Gauss-Seidel %d, unsolved %d of 300\n",
+                plain, unsolved);
 }
 
 // Without rotation the spins are left alone and the contact sticks on the
