@@ -21,6 +21,30 @@ double totalEnergy(const std::vector<Sphere>& s)
     return E;
 }
 
+//- The contacts of a side^3 touching lattice of bodies i + side (j + side k),
+//  normals along the lattice edges, each finished by finish(contact)
+template<class Finish>
+std::vector<RestingContact> latticeContacts(int side, Finish&& finish)
+{
+    auto index = [&](int i, int j, int k) { return i + side*(j + side*k); };
+    std::vector<RestingContact> contacts;
+    for (int i = 0; i < side; ++i)
+        for (int j = 0; j < side; ++j)
+            for (int k = 0; k < side; ++k)
+                for (int axis = 0; axis < 3; ++axis)
+                {
+                    int next[3] = {i, j, k};
+                    if (++next[axis] == side) continue;
+                    RestingContact c;
+                    c.body = index(i, j, k);
+                    c.partner = index(next[0], next[1], next[2]);
+                    c.normal = Vector::Unit(axis);
+                    finish(c);
+                    contacts.push_back(c);
+                }
+    return contacts;
+}
+
 } // namespace
 
 // One contact alone: the solution is the closure with e = 0 (the plastic
@@ -85,22 +109,8 @@ TEST(RestingContacts, ClusterConservesMomentumAndDissipates)
         spheres.push_back(makeSphere(0.002, random.uniform(2e-5, 1e-4),
                                      random.vector(0.01), random.vector(5.0)));
     }
-    auto index = [&](int i, int j, int k) { return i + side*(j + side*k); };
-    std::vector<RestingContact> contacts;
-    for (int i = 0; i < side; ++i)
-        for (int j = 0; j < side; ++j)
-            for (int k = 0; k < side; ++k)
-                for (int axis = 0; axis < 3; ++axis)
-                {
-                    int next[3] = {i, j, k};
-                    if (++next[axis] == side) continue;
-                    RestingContact c;
-                    c.body = index(i, j, k);
-                    c.partner = index(next[0], next[1], next[2]);
-                    c.normal = Vector::Unit(axis);
-                    c.friction = 0.5;
-                    contacts.push_back(c);
-                }
+    std::vector<RestingContact> contacts =
+        latticeContacts(side, [](RestingContact& c) { c.friction = 0.5; });
     ASSERT_EQ(contacts.size(), 144u);
     Vector p0 = Vector::Zero();
     for (const Sphere& s : spheres) p0 += s.mass*s.velocity;
@@ -146,28 +156,16 @@ TEST(RestingContacts, EnergyGuardNeverEndsAboveTheStart)
             spheres.push_back(makeSphere(0.002, random.uniform(2e-5, 1e-4),
                                          random.vector(0.01), random.vector(5.0)));
         }
-        auto index = [&](int i, int j, int k) { return i + side*(j + side*k); };
-        std::vector<RestingContact> contacts;
-        for (int i = 0; i < side; ++i)
-            for (int j = 0; j < side; ++j)
-                for (int k = 0; k < side; ++k)
-                    for (int axis = 0; axis < 3; ++axis)
-                    {
-                        int next[3] = {i, j, k};
-                        if (++next[axis] == side) continue;
-                        RestingContact c;
-                        c.body = index(i, j, k);
-                        c.partner = index(next[0], next[1], next[2]);
-                        c.normal = Vector::Unit(axis);
-                        c.friction = random.uniform(0, 1);
-                        // a gap closing (> 0) or an overlap clearing (< 0)
-                        c.targetApproach = random.uniform(-0.003, 0.003);
-                        if (trial % 2)      // warm start: a random guess
-                        {
-                            c.normalImpulse = random.uniform(0, 1e-6);
-                        }
-                        contacts.push_back(c);
-                    }
+        std::vector<RestingContact> contacts = latticeContacts(side, [&](RestingContact& c)
+        {
+            c.friction = random.uniform(0, 1);
+            // a gap closing (> 0) or an overlap clearing (< 0)
+            c.targetApproach = random.uniform(-0.003, 0.003);
+            if (trial % 2)      // warm start: a random guess
+            {
+                c.normalImpulse = random.uniform(0, 1e-6);
+            }
+        });
         const double E0 = totalEnergy(spheres);
         const auto solution = solveRestingContacts(
             contacts, [&](int i) -> Sphere& { return spheres[i]; }, true, 1e-9,
