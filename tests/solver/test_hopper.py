@@ -13,10 +13,13 @@ which was computed once with
         ./Allrun -short -only pairCollision
 
 (2026-12-14: the counts below, read from its log at the end of each 0.1 s
-of discharge; pairCollision takes ~0.22 s of CPU per step here, ~1 h
-for this, so they are stored here). The trajectory run takes ~10 min.
+of discharge; pairCollision takes ~0.2-0.3 s of CPU per step here, ~1 h
+for 0.5 s, so they are stored here; the figures beyond 0.5 s come from
+its continuation towards the stock 5 s with endTime 5 and startFrom
+latestTime). The trajectory run takes ~10 min for 0.5 s of discharge.
 
 Run with: cmake -S . -B build -DTC_LONG_TESTS=ON && ./Alltest -L long
+(TC_HOPPER_DISCHARGE=1.1 ./Alltest -L long compares at 1.1 s, ~25 min)
 """
 
 import math
@@ -34,9 +37,17 @@ sys.path.insert(0, os.path.join(REPO, "applications", "scripts"))
 
 WORK = os.environ.get("TC_TEST_WORK", os.path.join(tempfile.gettempdir(), "trajectoryCollisionTests"))
 FILL = 0.25           # s, as the stock hopperInitialState
-DISCHARGE = 0.5       # s of hopperEmptying (stock: 5)
 # pairCollision's parcels escaped through the outlet by discharge time t
-PAIR_COLLISION_ESCAPED = {0.2: 28, 0.3: 56, 0.4: 86, 0.5: 118}
+# (0.1-0.7 s: the run above; from 0.8 s: its continuation to the stock 5 s,
+# restarted from its written times, counted as 3300 - parcels in the cloud)
+PAIR_COLLISION_ESCAPED = {0.2: 28, 0.3: 56, 0.4: 86, 0.5: 118, 0.6: 145, 0.7: 173,
+                          0.8: 195, 0.9: 225, 1.0: 255, 1.1: 284}
+# s of hopperEmptying (stock: 5); TC_HOPPER_DISCHARGE sets it, up to the
+# last stored figure
+DISCHARGE = float(os.environ.get("TC_HOPPER_DISCHARGE", "0.5"))
+if round(DISCHARGE, 1) not in PAIR_COLLISION_ESCAPED:
+    raise SystemExit("TC_HOPPER_DISCHARGE = %s: pairCollision's figure is stored for %s s"
+                     % (DISCHARGE, sorted(PAIR_COLLISION_ESCAPED)))
 HEIGHT = 0.5          # hopper top [m] (blockMeshDict, convertToMeters 1e-3)
 BOTTOM = -0.0779423   # the collection box below the orifice (hopperEmptying)
 WIDTH = 0.3
@@ -98,8 +109,8 @@ class HopperDischarge(unittest.TestCase):
                 if not (0 <= v[3] <= WIDTH and BOTTOM <= v[4] <= HEIGHT):
                     outside += 1
         freeFall = math.sqrt(2 * 9.81 * (HEIGHT - BOTTOM))
-        final = escaped[DISCHARGE]
-        stock = PAIR_COLLISION_ESCAPED[DISCHARGE]
+        final = escaped[round(DISCHARGE, 1)]
+        stock = PAIR_COLLISION_ESCAPED[round(DISCHARGE, 1)]
         print("RESULT hopper escaped=%s pairCollision=%s parcels_x_times=%d vmax=%.3g freeFall=%.3g"
               % (",".join("%g:%d" % (t, escaped[t]) for t in sorted(escaped)),
                  ",".join("%g:%s" % (t, PAIR_COLLISION_ESCAPED[t]) for t in sorted(PAIR_COLLISION_ESCAPED)),
