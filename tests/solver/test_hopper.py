@@ -19,7 +19,7 @@ its continuation towards the stock 5 s with endTime 5 and startFrom
 latestTime). The trajectory run takes ~10 min for 0.5 s of discharge.
 
 Run with: cmake -S . -B build -DTC_LONG_TESTS=ON && ./Alltest -L long
-(TC_HOPPER_DISCHARGE=1.1 ./Alltest -L long compares at 1.1 s, ~25 min)
+(TC_HOPPER_DISCHARGE=1.4 ./Alltest -L long compares at 1.4 s, ~25 min)
 """
 
 import math
@@ -41,7 +41,8 @@ FILL = 0.25           # s, as the stock hopperInitialState
 # (0.1-0.7 s: the run above; from 0.8 s: its continuation to the stock 5 s,
 # restarted from its written times, counted as 3300 - parcels in the cloud)
 PAIR_COLLISION_ESCAPED = {0.2: 28, 0.3: 56, 0.4: 86, 0.5: 118, 0.6: 145, 0.7: 173,
-                          0.8: 195, 0.9: 225, 1.0: 255, 1.1: 284}
+                          0.8: 195, 0.9: 225, 1.0: 255, 1.1: 284, 1.2: 313, 1.3: 345,
+                          1.4: 377}
 # s of hopperEmptying (stock: 5); TC_HOPPER_DISCHARGE sets it, up to the
 # last stored figure
 DISCHARGE = float(os.environ.get("TC_HOPPER_DISCHARGE", "0.5"))
