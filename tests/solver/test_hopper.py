@@ -19,7 +19,7 @@ its continuation towards the stock 5 s with endTime 5 and startFrom
 latestTime). The trajectory run takes ~10 min for 0.5 s of discharge.
 
 Run with: cmake -S . -B build -DTC_LONG_TESTS=ON && ./Alltest -L long
-(TC_HOPPER_DISCHARGE=1.4 ./Alltest -L long compares at 1.4 s, ~25 min)
+(TC_HOPPER_DISCHARGE=2.5 ./Alltest -L long compares at 2.5 s, ~35 min)
 """
 
 import math
@@ -42,7 +42,8 @@ FILL = 0.25           # s, as the stock hopperInitialState
 # restarted from its written times, counted as 3300 - parcels in the cloud)
 PAIR_COLLISION_ESCAPED = {0.2: 28, 0.3: 56, 0.4: 86, 0.5: 118, 0.6: 145, 0.7: 173,
                           0.8: 195, 0.9: 225, 1.0: 255, 1.1: 284, 1.2: 313, 1.3: 345,
-                          1.4: 377}
+                          1.4: 377, 1.5: 405, 1.6: 439, 1.7: 470, 1.8: 497, 1.9: 519,
+                          2.0: 549, 2.1: 578, 2.2: 606, 2.3: 635, 2.4: 663, 2.5: 682}
 # s of hopperEmptying (stock: 5); TC_HOPPER_DISCHARGE sets it, up to the
 # last stored figure
 DISCHARGE = float(os.environ.get("TC_HOPPER_DISCHARGE", "0.5"))
