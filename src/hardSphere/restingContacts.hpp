@@ -198,8 +198,8 @@ inline double relax(RestingContact& c, Sphere& s1, Sphere* s2)
 //  this in ~N (a column of 20 on a floor to 1e-12 of its speed: 3142
 //  sweeps of Gauss-Seidel, 247 of this). It ends with a Gauss-Seidel sweep:
 //  the impulses returned are projected (Jn >= 0, |Jt| <= f Jn). With
-//  accelerate false: plain projected Gauss-Seidel, whose every step lowers
-//  the kinetic energy.
+//  accelerate false: plain projected Gauss-Seidel (each update a
+//  projection; with friction not monotone in energy either, see above).
 template<class SphereOf>
 void sweep
 (
@@ -309,10 +309,16 @@ RestingSolution solveRestingContacts
     }
     std::sort(bodies.begin(), bodies.end());
     bodies.erase(std::unique(bodies.begin(), bodies.end()), bodies.end());
-    auto bodyEnergy = [&]()
+    // Their kinetic energy seen from a frame moving with velocity frame
+    auto energyIn = [&](const Vector& frame)
     {
         double E = 0;
-        for (int i : bodies) E += kineticEnergy(sphereOf(i));
+        for (int i : bodies)
+        {
+            Sphere s = sphereOf(i);
+            s.velocity -= frame;
+            E += kineticEnergy(s);
+        }
         return E;
     };
 
@@ -330,23 +336,11 @@ RestingSolution solveRestingContacts
         guarded = guarded && c.wallVelocity == frame;
         firstWall = false;
     }
-    auto frameEnergy = [&]()
-    {
-        double E = 0;
-        for (int i : bodies)
-        {
-            Sphere s = sphereOf(i);
-            s.velocity -= frame;
-            E += kineticEnergy(s);
-        }
-        return E;
-    };
-
-    const double before = bodyEnergy();
-    const double beforeInFrame = frameEnergy();
+    const double before = energyIn(Vector::Zero());
+    const double beforeInFrame = energyIn(frame);
     // more than round-off above the start (an overlap cleared at the
     // approach speed ends with the energy it began with)
-    auto rose = [&]() { return frameEnergy() > beforeInFrame*(1 + 1e-12); };
+    auto rose = [&]() { return energyIn(frame) > beforeInFrame*(1 + 1e-12); };
 
     for (RestingContact& c : contacts)
     {
@@ -420,7 +414,7 @@ RestingSolution solveRestingContacts
     {
         solution.pressed += c.normalImpulse > 0;
     }
-    solution.energyDissipated = before - bodyEnergy();
+    solution.energyDissipated = before - energyIn(Vector::Zero());
     return solution;
 }
 
