@@ -109,6 +109,8 @@ struct StepStatistics
     long wallOverlaps = 0;        //!< bodies inside a wall at the step's start
     long restingContacts = 0;     //!< resolved as resting (plastic) contacts
     int restingSweeps = 0;        //!< most sweeps they needed in a step
+    long restingRedone = 0;       //!< solutions the energy guard redid plainly
+    long restingUnsolved = 0;     //!< solutions the guard left to the collisions
     int maxEventsOfOneBody = 0;
     double energyDissipated = 0;  //!< kinetic, translational + rotational
 
@@ -122,6 +124,8 @@ struct StepStatistics
         wallOverlaps += s.wallOverlaps;
         restingContacts += s.restingContacts;
         restingSweeps = std::max(restingSweeps, s.restingSweeps);
+        restingRedone += s.restingRedone;
+        restingUnsolved += s.restingUnsolved;
         maxEventsOfOneBody = std::max(maxEventsOfOneBody, s.maxEventsOfOneBody);
         energyDissipated += s.energyDissipated;
         return *this;
@@ -774,6 +778,8 @@ private:
         );
         stats_.restingContacts = solution.contacts;
         stats_.restingSweeps = solution.iterations;
+        stats_.restingRedone = solution.plain;
+        stats_.restingUnsolved = solution.unsolved;
         stats_.energyDissipated += solution.energyDissipated;
         carry();
         return solution.pressed > 0;

@@ -14,11 +14,11 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 
 ROWS = [
     ("resting", "1. Resting contact: e = 0.9 sphere dropped on the floor, gravity, 1 s",
-     "centre at r within 1e-3 r, never below the floor, events per step bounded"),
+     "centre at r within 1e-3 r, never below the floor, events per step bounded, resting solutions the energy guard changed"),
     ("collapse3", "2. Inelastic collapse: 3 in a row, e = 0.05 (TC rule 1e-9 s, cap 200)",
      "bounded events, no NaN, no overlap > 1e-6 r, kinetic energy never rises, guard counted"),
     ("column20", "2. Column of 20 spheres settling, e = 0.5, gravity (TC rule 1e-7 s)",
-     "bounded events, no overlap > 1e-6 r, mechanical energy never rises, stack height"),
+     "bounded events, no overlap > 1e-6 r, mechanical energy never rises, stack height, resting solutions the energy guard changed"),
     ("extreme_e1_mu0", "4. Extremes: e = 1, mu = 0", "finite, momentum conserved (relative)"),
     ("extreme_e0_mu10", "4. Extremes: e = 0, mu = 10", "finite, momentum conserved (relative)"),
     ("extreme_rho_ratio_1e6", "4. Extremes: density ratio 1e6", "finite, momentum conserved (relative)"),

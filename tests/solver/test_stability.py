@@ -64,6 +64,13 @@ def collisionRows(case):
         return [[float(x) for x in line.split()] for line in f if not line.startswith("#")]
 
 
+def guardCounts(rows):
+    """Steps whose resting-contact solution the energy guard redid by
+    plain Gauss-Seidel, or gave back to the collisions (columns 19, 20)."""
+    return {"resting_redone": int(sum(row[18] for row in rows)),
+            "resting_unsolved": int(sum(row[19] for row in rows))}
+
+
 def result(name, **figures):
     def fmt(v):
         return "%.3g" % v if isinstance(v, float) else str(v)
@@ -98,7 +105,8 @@ class RestingContact(Stability):
         maxEvents = max(row[3] for row in rows)
         lowest = min(zs)
         result("resting", centre_error_over_r=abs(last.x[2] - r) / r,
-               lowest_over_r=lowest / r, speed=norm(last.U), max_events_per_step=int(maxEvents))
+               lowest_over_r=lowest / r, speed=norm(last.U), max_events_per_step=int(maxEvents),
+               **guardCounts(rows))
         self.assertLess(abs(last.x[2] - r), 1e-3 * r)
         self.assertGreater(lowest, r * (1 - 1e-3))   # never below the floor
         # at rest: within the velocity gravity gives in one step
@@ -164,7 +172,7 @@ class InelasticCollapse(Stability):
         top = max(p.x[2] for p in states[times[-1]])
         result("column20", max_events_per_step=int(maxEvents), capped=int(sum(r_[4] for r_ in rows)),
                tc=int(sum(r_[5] for r_ in rows)), max_overlap_over_r=worst,
-               top_height_over_stack=top / (r + 19 * 2 * r))
+               top_height_over_stack=top / (r + 19 * 2 * r), **guardCounts(rows))
         # settled: the stack is 20 diameters high, within overlaps
         self.assertAlmostEqual(top / (r + 19 * 2 * r), 1, delta=1e-3)
 

@@ -634,9 +634,12 @@ void Foam::TrajectoryCollision<CloudType>::openOutputFile() const
         << " step; sweeps: sweeps their solution took;" << nl
         << "# cpu: CPU time of the model in the step (this processor) [s]"
         << nl
+        << "# redone, unsolved: resting solutions the energy guard redid by"
+        << " plain Gauss-Seidel, or left to the collisions (kinetic energy"
+        << " would have risen)" << nl
         << "# time pair wall maxEvents capped tc bias dissipated wallOverlaps"
         << " sumPair sumWall sumCapped sumTc sumBias sumDissipated"
-        << " resting sweeps cpu" << nl;
+        << " resting sweeps cpu redone unsolved" << nl;
 }
 
 
@@ -1064,7 +1067,9 @@ void Foam::TrajectoryCollision<CloudType>::report() const
     if (settings_.restingSpeed > 0)
     {
         Info<< ", resting " << s.restingContacts
-            << " (sweeps " << s.restingSweeps << ')';
+            << " (sweeps " << s.restingSweeps
+            << ", guard redone " << s.restingRedone
+            << ", unsolved " << s.restingUnsolved << ')';
     }
     Info<< nl;
 
@@ -1082,7 +1087,8 @@ void Foam::TrajectoryCollision<CloudType>::report() const
             << t.cappedEvents << ' ' << t.elasticByTC << ' '
             << t.overlapBias << ' ' << t.energyDissipated << ' '
             << s.restingContacts << ' ' << s.restingSweeps << ' '
-            << stepCpu_ << endl;
+            << stepCpu_ << ' '
+            << s.restingRedone << ' ' << s.restingUnsolved << endl;
     }
 }
 
