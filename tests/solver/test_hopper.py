@@ -12,14 +12,20 @@ which was computed once with
     cd tutorials/hopper && HOPPER_SHORT_FILL=0.25 HOPPER_SHORT_EMPTY=0.5 \
         ./Allrun -short -only pairCollision
 
-(2026-12-14: the counts below, read from its log at the end of each 0.1 s
-of discharge; pairCollision takes ~0.2-0.3 s of CPU per step here, ~1 h
-for 0.5 s, so they are stored here; the figures beyond 0.5 s come from
-its continuation towards the stock 5 s with endTime 5 and startFrom
-latestTime). The trajectory run takes ~10 min for 0.5 s of discharge.
+(2026-12-14/15: the counts below, read from its log at the end of each
+0.1 s of discharge; pairCollision takes ~0.2-0.3 s of CPU per step here,
+~1 h for 0.5 s, so they are stored here. The figures beyond 0.5 s come
+from its continuation to the stock end, 5 s: endTime 5, startFrom
+latestTime, serial to 1.42 s, then decomposed (decomposePar -latestTime,
+simple, 2 x 1) and run on 2 ranks to 5 s; the discharge took 6.2 h of CPU.
+The stock run in one go, cd tutorials/hopper && ./Allrun -only
+pairCollision, is the same case, serial; its counts may differ (the
+round-off differs).) The trajectory run
+takes ~10 min for 0.5 s of discharge, ~1 h for the stock 5 s.
 
 Run with: cmake -S . -B build -DTC_LONG_TESTS=ON && ./Alltest -L long
-(TC_HOPPER_DISCHARGE=2.5 ./Alltest -L long compares at 2.5 s, ~35 min)
+(TC_HOPPER_DISCHARGE=5 ./Alltest -L long compares at the stock end, 5 s,
+~1 h; any stored time from 0.2 s may be given)
 """
 
 import math
@@ -43,7 +49,12 @@ FILL = 0.25           # s, as the stock hopperInitialState
 PAIR_COLLISION_ESCAPED = {0.2: 28, 0.3: 56, 0.4: 86, 0.5: 118, 0.6: 145, 0.7: 173,
                           0.8: 195, 0.9: 225, 1.0: 255, 1.1: 284, 1.2: 313, 1.3: 345,
                           1.4: 377, 1.5: 405, 1.6: 439, 1.7: 470, 1.8: 497, 1.9: 519,
-                          2.0: 549, 2.1: 578, 2.2: 606, 2.3: 635, 2.4: 663, 2.5: 682}
+                          2.0: 549, 2.1: 578, 2.2: 606, 2.3: 635, 2.4: 663, 2.5: 682,
+                          2.6: 715, 2.7: 750, 2.8: 769, 2.9: 802, 3.0: 828, 3.1: 858,
+                          3.2: 889, 3.3: 909, 3.4: 937, 3.5: 965, 3.6: 995, 3.7: 1031,
+                          3.8: 1058, 3.9: 1085, 4.0: 1119, 4.1: 1142, 4.2: 1168, 4.3: 1199,
+                          4.4: 1211, 4.5: 1236, 4.6: 1263, 4.7: 1290, 4.8: 1322, 4.9: 1355,
+                          5.0: 1380}
 # s of hopperEmptying (stock: 5); TC_HOPPER_DISCHARGE sets it, up to the
 # last stored figure
 DISCHARGE = float(os.environ.get("TC_HOPPER_DISCHARGE", "0.5"))
