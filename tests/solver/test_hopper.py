@@ -4,7 +4,7 @@ discharging for DISCHARGE seconds (of the stock 5 s), with the trajectory
 model as tutorials/hopper/trajectory sets it up.
 
 Checked: the run ends; no particle faster than free fall from the top of
-the hopper at any written time; none through a wall (no escape through the
+the hopper at any written time (every 0.05 s of the discharge); none through a wall (no escape through the
 wall patches, every parcel inside the hopper's bounding box); the
 discharged count within 25% of stock pairCollision's in the same case,
 which was computed once with
@@ -65,6 +65,7 @@ HEIGHT = 0.5          # hopper top [m] (blockMeshDict, convertToMeters 1e-3)
 BOTTOM = -0.0779423   # the collection box below the orifice (hopperEmptying)
 WIDTH = 0.3
 LOG = "log.icoUncoupledKinematicParcelFoam"
+WRITE = 0.05          # s between the written times of the discharge
 
 
 def escapedByTime(log):
@@ -94,7 +95,9 @@ class HopperDischarge(unittest.TestCase):
         for variant in ("trajectory", "pairCollision"):      # earlier runs
             for stage in ("hopperInitialState", "hopperEmptying"):
                 shutil.rmtree(os.path.join(work, variant, stage), ignore_errors=True)
-        env = dict(os.environ, HOPPER_SHORT_FILL=str(FILL), HOPPER_SHORT_EMPTY=str(DISCHARGE))
+        # the discharge written every 0.05 s: the speeds are checked there
+        env = dict(os.environ, HOPPER_SHORT_FILL=str(FILL), HOPPER_SHORT_EMPTY=str(DISCHARGE),
+                   HOPPER_SHORT_WRITE=str(WRITE))
         r = subprocess.run([os.path.join(work, "trajectory", "Allrun"), "-short"],
                            capture_output=True, text=True, env=env)
         self.assertEqual(r.returncode, 0, r.stdout[-2000:] + r.stderr[-2000:])
