@@ -4,10 +4,10 @@ discharging for DISCHARGE seconds (of the stock 5 s), with the trajectory
 model as tutorials/hopper/trajectory sets it up.
 
 Checked: the run ends; no particle faster than free fall from the top of
-the hopper at any written time (every 0.05 s of the discharge); none through a wall (no escape through the
-wall patches, every parcel inside the hopper's bounding box); the
-discharged count within 25% of stock pairCollision's in the same case,
-which was computed once with
+the hopper at any written time (every WRITE = 0.05 s of the discharge);
+none through a wall (no escape through the wall patches, every parcel
+inside the hopper's bounding box); the discharged count within 25% of
+stock pairCollision's in the same case, which was computed once with
 
     cd tutorials/hopper && HOPPER_SHORT_FILL=0.25 HOPPER_SHORT_EMPTY=0.5 \
         ./Allrun -short -only pairCollision
@@ -20,8 +20,8 @@ latestTime, serial to 1.42 s, then decomposed (decomposePar -latestTime,
 simple, 2 x 1) and run on 2 ranks to 5 s; the discharge took 6.2 h of CPU.
 The stock run in one go, cd tutorials/hopper && ./Allrun -only
 pairCollision, is the same case, serial; its counts may differ (the
-round-off differs).) The trajectory run
-takes ~10 min for 0.5 s of discharge, ~1 h for the stock 5 s.
+round-off differs).) The trajectory run takes ~10 min for 0.5 s of
+discharge, ~1 h for the stock 5 s.
 
 Run with: cmake -S . -B build -DTC_LONG_TESTS=ON && ./Alltest -L long
 (TC_HOPPER_DISCHARGE=5 ./Alltest -L long compares at the stock end, 5 s,
