@@ -11,8 +11,9 @@
 #     TARBALL holds an ESI OpenFOAM source tree, pruned to what a lagrangian
 #     plugin compiles against (no libraries; see README.md here).
 #     1. Once (cached in CACHE_DIR/OpenFOAM-VERSION, stamp = the tarball's
-#        sha256): unpack it, build its wmake tools and the lnInclude trees
-#        of the folders in src/foamOptions.
+#        sha256): unpack it and build its wmake tools; then make the
+#        lnInclude trees still missing among the folders that
+#        src/foamOptions names for this release.
 #     2. Every time: copy the project's sources (src/, the utilities) to
 #        CACHE_DIR/project-VERSION and, in that release's own environment
 #        (env -i, its etc/bashrc), build the plugin library with wmake libso
@@ -71,28 +72,30 @@ inFoamEnv()
 
 : > "$log"
 
-# 1. The release's tree, once
+# 1. The release's tree: unpacked and its wmake tools built once per
+#    tarball; lnInclude trees made for the folders that do not have one
 sha="$(sha256sum "$tarball" | cut -d' ' -f1)"
-stamp="$foamDir/.trajectoryCollision-ready"
-dirs="$(lnIncludeDirs | sort -u | tr '\n' ' ')"
-if [ "$(cat "$stamp" 2>/dev/null)" != "$sha $dirs" ]
+stamp="$foamDir/.trajectoryCollision-unpacked"
+if [ "$(cat "$stamp" 2>/dev/null)" != "$sha" ]
 then
     echo "==> Unpacking ${tarball##*/} into $foamDir"
     rm -rf "$foamDir"
     mkdir -p "$foamDir"
     tar -xf "$tarball" -C "$foamDir"
     [ -f "$foamDir/etc/bashrc" ] || fail "no etc/bashrc in $tarball"
-    echo "==> Building wmake tools and lnInclude trees ($version)"
+    echo "==> Building wmake tools ($version)"
     inFoamEnv 'cd "$WM_PROJECT_DIR/wmake/src" && ./Allmake' >> "$log" 2>&1 \
         || fail "wmake tools of $version"
-    for dir in $dirs
-    do
-        [ -d "$foamDir/src/$dir" ] || fail "no src/$dir in $tarball"
-        inFoamEnv "cd \"\$WM_PROJECT_DIR/src\" && wmakeLnInclude -u $dir" \
-            >> "$log" 2>&1 || fail "lnInclude of src/$dir"
-    done
-    echo "$sha $dirs" > "$stamp"
+    echo "$sha" > "$stamp"
 fi
+for dir in $(lnIncludeDirs | sort -u)
+do
+    [ -d "$foamDir/src/$dir" ] || fail "no src/$dir in $tarball"
+    [ -d "$foamDir/src/$dir/lnInclude" ] && continue
+    echo "==> lnInclude src/$dir ($version)"
+    inFoamEnv "cd \"\$WM_PROJECT_DIR/src\" && wmakeLnInclude -u $dir" \
+        >> "$log" 2>&1 || fail "lnInclude of src/$dir"
+done
 
 # 2. A fresh copy of the project's sources, built in the release's environment
 echo "==> Copying the sources to $copyDir"
