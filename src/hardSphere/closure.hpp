@@ -10,12 +10,22 @@
 //   Gc  = G0 + r1 w1 x n + r2 w2 x n, relative velocity of the contact point
 //   Gct = Gc - (Gc.n) n,  t = Gct/|Gct|
 //
-//   sliding when (n.G0)/|Gct| < (2/7)/(f (1+e)):
+//   sliding when (n.G0)/|Gct| < (2/7)(1+beta0)/(f (1+e)):
 //     u1 -= (n + f t)(n.G0)(1+e) m2/(m1+m2)
 //     w1 -= (5/(2 r1))(n.G0)(n x t) f (1+e) m2/(m1+m2)
 //   otherwise (sticking):
-//     u1 -= ((1+e)(n.G0) n + (2/7)|Gct| t) m2/(m1+m2)
-//     w1 -= (5/(7 r1)) |Gct| (n x t) m2/(m1+m2)
+//     u1 -= ((1+e)(n.G0) n + (2/7)(1+beta0)|Gct| t) m2/(m1+m2)
+//     w1 -= (5/(7 r1))(1+beta0) |Gct| (n x t) m2/(m1+m2)
+//
+//   beta0 is Walton's tangential restitution of the sticking regime (the
+//   three-parameter closure: e, f, beta0): a sticking impact leaves the
+//   tangential contact velocity at -beta0 Gct. beta0 = 0 (the default) is
+//   the seed's closure above, where a sticking impact ends in rolling
+//   (Gct = 0); beta0 in [-1, 1], -1 a smooth contact (no tangential
+//   impulse), 1 a perfectly rough elastic one. The regimes meet where the
+//   sticking impulse (2/7)(1+beta0)|Gct| equals the Coulomb limit
+//   f (1+e)(n.G0), so the outcome is continuous; with |beta0| <= 1 the
+//   kinetic energy never rises.
 //   sphere 2: u2 gets the opposite impulse (weight m1/(m1+m2)), w2 the same
 //   sign as w1 with r2 and m1/(m1+m2).
 //
@@ -40,11 +50,13 @@ struct Sphere
     double momentOfInertia() const { return 0.4*mass*radius*radius; }
 };
 
-//- Restitution e (normal) and Coulomb friction f (tangential) of a contact.
+//- Restitution e (normal), Coulomb friction f and tangential restitution
+//  beta0 (sticking regime) of a contact.
 struct ContactLaw
 {
     double restitution = 1;
     double friction = 0;
+    double tangentialRestitution = 0;   //!< beta0; 0 = the seed's closure
 };
 
 //- Which branch of the closure applied.
@@ -78,6 +90,11 @@ inline void checkLaw(const ContactLaw& law)
 {
     requireInRange(law.restitution, 0.0, 1.0, "restitution coefficient e");
     requireNonNegative(law.friction, "friction coefficient f (mu)");
+    requireInRange
+    (
+        law.tangentialRestitution, -1.0, 1.0,
+        "tangential restitution coefficient beta0"
+    );
 }
 
 //- The velocity changes of a collision, per unit weight of each body.
@@ -109,6 +126,7 @@ inline Impact impactOf
 
     const double e = law.restitution;
     const double f = law.friction;
+    const double stick = 1 + law.tangentialRestitution;   // 1 + beta0
 
     // Tangential slip of the contact point; t is only formed where needed,
     // so a zero slip (t undefined) produces no NaN.
@@ -118,7 +136,8 @@ inline Impact impactOf
 
     const double normalImpulse = (1 + e)*approach;   // per unit weight
     const double coulombLimit = f*normalImpulse;      // f (1+e) (n.G0)
-    const double stickingNeed = (2.0/7.0)*slipSpeed;  // (2/7)|Gct|
+    const double stickingNeed =
+        (2.0/7.0)*stick*slipSpeed;                    // (2/7)(1+beta0)|Gct|
 
     impact.linear = normalImpulse*normal;
 
@@ -134,8 +153,8 @@ inline Impact impactOf
     {
         // Sticking: |Gct| t = Gct, also when it is zero.
         impact.regime = Regime::sticking;
-        impact.linear += (2.0/7.0)*slip;
-        impact.angular = (5.0/7.0)*normal.cross(slip);
+        impact.linear += (2.0/7.0)*stick*slip;
+        impact.angular = (5.0/7.0)*stick*normal.cross(slip);
     }
     return impact;
 }

@@ -158,6 +158,7 @@ Foam::TrajectoryCollision<CloudType>::readLaw
     hardSphere::ContactLaw law;
     law.restitution = dict.get<scalar>("e");
     law.friction = dict.get<scalar>("mu");
+    law.tangentialRestitution = dict.lookupOrDefault<scalar>("beta0", 0);
 
     if (!(law.restitution >= 0 && law.restitution <= 1))
     {
@@ -172,6 +173,15 @@ Foam::TrajectoryCollision<CloudType>::readLaw
             << "mu = " << law.friction << " in " << context
             << " is out of range: the Coulomb friction coefficient must be"
             << " finite and >= 0" << exit(FatalIOError);
+    }
+    const scalar beta0 = law.tangentialRestitution;
+    if (!(beta0 >= -1 && beta0 <= 1))
+    {
+        FatalIOErrorInFunction(dict)
+            << "beta0 = " << beta0 << " in " << context
+            << " is out of range: the tangential restitution coefficient of"
+            << " the sticking regime must lie in [-1, 1] (leave it out for"
+            << " the seed's closure, beta0 = 0)" << exit(FatalIOError);
     }
     return law;
 }
@@ -190,7 +200,7 @@ void Foam::TrajectoryCollision<CloudType>::readCoeffs()
         dict,
         wordList
         ({
-            "e", "mu", "walls", "rotation", "ordered",
+            "e", "mu", "beta0", "walls", "rotation", "ordered",
             "maxEventsPerParcel", "contactDuration", "restingSpeed",
             "restingOverlap", "sortInterval", "erosion"
         }),
@@ -280,9 +290,10 @@ void Foam::TrajectoryCollision<CloudType>::readCoeffs()
         {
             FatalIOErrorInFunction(wallsDict)
                 << "walls entry '" << e.keyword() << "' must be a dictionary"
-                << " { e <0..1>; mu <>=0>; }" << exit(FatalIOError);
+                << " { e <0..1>; mu <>=0>; beta0 <-1..1>; }"
+                << exit(FatalIOError);
         }
-        checkKeywords(e.dict(), wordList({"e", "mu"}), where);
+        checkKeywords(e.dict(), wordList({"e", "mu", "beta0"}), where);
 
         const labelList matched(patches.indices(e.keyword(), false));
         if (matched.empty())
@@ -920,6 +931,7 @@ Foam::TrajectoryCollision<CloudType>::TrajectoryCollision
 
     Info<< "    trajectory collision model: e = " << settings_.pairLaw.restitution
         << ", mu = " << settings_.pairLaw.friction
+        << ", beta0 = " << settings_.pairLaw.tangentialRestitution
         << ", rotation " << (settings_.rotation ? "on" : "off")
         << ", " << (settings_.ordered ? "time-ordered" : "single pass")
         << ", maxEventsPerParcel " << settings_.maxEventsPerBody
@@ -975,7 +987,7 @@ Foam::TrajectoryCollision<CloudType>::TrajectoryCollision
                 settings_.wallLaws[wallPatches_[k].second()];
             Info<< "    trajectory wall patch " << wallLawNames_[k]
                 << ": e = " << law.restitution << ", mu = " << law.friction
-                << nl;
+                << ", beta0 = " << law.tangentialRestitution << nl;
         }
         Info<< "    trajectory wall faces: " << resolver_.walls().size() << nl;
     }

@@ -65,9 +65,14 @@ Usage
     {
         e         0.9;      // particle-particle restitution, 0..1
         mu        0.3;      // particle-particle Coulomb friction, >= 0
+        beta0     0.4;      // optional, default 0 (the seed's closure):
+                            //   Walton's tangential restitution, -1..1; a
+                            //   sticking impact leaves the tangential
+                            //   contact velocity at -beta0 of itself
         walls               // optional; patches handled by this model
         {
-            "wall.*" { e 0.8; mu 0.25; }   // patch names or regexes
+            "wall.*" { e 0.8; mu 0.25; }   // patch names or regexes;
+                            //   each entry may have its own beta0
         }
         rotation  true;     // optional, default true: spin and friction
                             //   torque; false: spins neither used nor changed
