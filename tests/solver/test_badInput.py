@@ -66,6 +66,13 @@ class BadInput(unittest.TestCase):
                                          "walls": {"walls": {"e": 0.8, "mu": 0.1, "f": 0.3}}},
                          ["Unknown keyword 'f'"])
 
+    def test_tangentialRestitutionOutOfRange(self):
+        self.expectFatal("beta0", {"e": 0.9, "mu": 0.3, "beta0": 1.5},
+                         ["beta0 = 1.5", "must lie in [-1, 1]"])
+        self.expectFatal("wallBeta0", {"e": 0.9, "mu": 0.3,
+                                       "walls": {"walls": {"e": 0.9, "mu": 0.1, "beta0": -2}}},
+                         ["beta0 = -2", "walls.walls", "must lie in [-1, 1]"])
+
     def test_badMaxEvents(self):
         self.expectFatal("maxEvents", {"e": 0.9, "mu": 0.3, "maxEventsPerParcel": 0},
                          ["maxEventsPerParcel = 0", ">= 1"])

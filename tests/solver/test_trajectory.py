@@ -33,8 +33,10 @@ def cross(a, b):
     return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
 
-def closure(p1, p2, n, e, f):
-    """Independent implementation of DESIGN.md section 3 (n from 1 to 2).
+def closure(p1, p2, n, e, f, beta0=0.0):
+    """Independent implementation of DESIGN.md section 3 (n from 1 to 2),
+    with Walton's tangential restitution beta0 of the sticking regime (the
+    tangential contact velocity ends at -beta0 of itself).
     Returns (u1, u2, w1, w2, regime)."""
     r1, r2 = p1.d / 2, p2.d / 2
     m1, m2 = p1.mass, p2.mass
@@ -43,15 +45,15 @@ def closure(p1, p2, n, e, f):
     Gct = sub(Gc, mul(dot(Gc, n), n))
     nG0 = dot(n, G0)
     k1, k2 = m2 / (m1 + m2), m1 / (m1 + m2)
-    # sliding when (n.G0)/|Gct| < (2/7)/(f (1+e)), written without division
-    if f * (1 + e) * nG0 < (2 / 7) * norm(Gct):
+    # sliding when (n.G0)/|Gct| < (2/7)(1+beta0)/(f (1+e)), without division
+    if f * (1 + e) * nG0 < (2 / 7) * (1 + beta0) * norm(Gct):
         t = mul(1 / norm(Gct), Gct)
         J = mul(nG0 * (1 + e), add(n, mul(f, t)))
         A = mul(2.5 * nG0 * f * (1 + e), cross(n, t))
         regime = "sliding"
     else:
-        J = add(mul((1 + e) * nG0, n), mul(2 / 7, Gct))
-        A = mul(5 / 7, cross(n, Gct))
+        J = add(mul((1 + e) * nG0, n), mul(2 / 7 * (1 + beta0), Gct))
+        A = mul(5 / 7 * (1 + beta0), cross(n, Gct))
         regime = "sticking"
     u1 = sub(p1.U, mul(k1, J))
     u2 = add(p2.U, mul(k2, J))
@@ -121,7 +123,7 @@ class HeadOn(SolverTest):
 class ObliquePairs(SolverTest):
     """Oblique pairs with spin, both regimes, against the Python closure."""
 
-    def run_pair(self, name, e, f, offset, spin1, spin2):
+    def run_pair(self, name, e, f, offset, spin1, spin2, beta0=None):
         dt = 1e-4
         r1, r2 = 0.001, 0.0007
         v1, v2 = (1.0, 0.0, 0.1), (-0.6, 0.05, 0.0)
@@ -137,9 +139,12 @@ class ObliquePairs(SolverTest):
         p2 = Parcel(sub(x2c, mul(t, v2)), v2, omega=spin2, d=2 * r2, rho=4000)
         n = mul(-1 / R, dc)
         self.assertGreater(dot(n, G), 0)
-        case = self.case(name, deltaT=dt, endTime=dt, coeffs={"e": e, "mu": f})
+        coeffs = {"e": e, "mu": f}
+        if beta0 is not None:
+            coeffs["beta0"] = beta0
+        case = self.case(name, deltaT=dt, endTime=dt, coeffs=coeffs)
         a, b = case.run([p1, p2])[dt]
-        u1, u2, w1, w2, regime = closure(p1, p2, n, e, f)
+        u1, u2, w1, w2, regime = closure(p1, p2, n, e, f, beta0 or 0.0)
         self.assertVecClose(a.U, u1, 1e-9, "u1")
         self.assertVecClose(b.U, u2, 1e-9, "u2")
         self.assertVecClose(a.omega, w1, 1e-9, "w1")
@@ -177,6 +182,16 @@ class ObliquePairs(SolverTest):
 
     def test_sticking(self):
         self.assertEqual(self.run_pair("sticking", 0.7, 0.8, 0.3, (0, 50, 0), (0, 0, -80)), "sticking")
+
+    def test_tangentialRestitution(self):
+        """beta0 (Walton): sticking reverses the tangential contact velocity
+        to -beta0 of itself, sliding is unchanged; both regimes, both signs."""
+        self.assertEqual(self.run_pair("beta0Sticking", 0.7, 0.8, 0.3, (0, 50, 0), (0, 0, -80),
+                                       beta0=0.4), "sticking")
+        self.assertEqual(self.run_pair("beta0StickingNegative", 0.7, 0.8, 0.3, (0, 50, 0),
+                                       (0, 0, -80), beta0=-0.6), "sticking")
+        self.assertEqual(self.run_pair("beta0Sliding", 0.9, 0.02, 0.6, (0, 0, 300), (100, 0, 0),
+                                       beta0=0.4), "sliding")
 
 
 class WallAngles(SolverTest):
@@ -231,6 +246,42 @@ class WallAngles(SolverTest):
         self.assertAlmostEqual(sum(fields["ErosionFinnie"]) / finnie, 1, delta=1e-9)
         self.assertAlmostEqual(sum(fields["ErosionOka"]) / oka, 1, delta=1e-9)
         self.assertAlmostEqual(sum(fields["ErosionECRC"]) / ecrc, 1, delta=1e-9)
+
+    def test_tangentialRestitution(self):
+        """Walls with beta0: in the sticking regime the contact point
+        rebounds at -beta0 of its tangential velocity, v_t'/v_t =
+        1 - (2/7)(1+beta0), r w' = (5/7)(1+beta0) v_t, below the critical
+        angle tan(theta_c) = (7/2) f (1+e)/(1+beta0); above it the sliding
+        closed forms of test_closedForms (beta0 plays no part)."""
+        dt, v, r, e, f, beta0 = 1e-4, 2.0, 0.001, 0.8, 0.25, 0.4
+        tan_c = 3.5 * f * (1 + e) / (1 + beta0)
+        angles = list(range(5, 90, 10))
+        parcels = []
+        for k, deg in enumerate(angles):
+            th = math.radians(deg)
+            vt, vn = v * math.sin(th), v * math.cos(th)
+            parcels.append(Parcel((0.01, 0.005 + 0.01 * k, r + vn * 0.5 * dt), (vt, 0, -vn), d=2 * r))
+        case = self.case("floorBeta0", deltaT=dt, endTime=dt,
+                         coeffs={"e": 0.5, "mu": 0.1,
+                                 "walls": {"walls": {"e": e, "mu": f, "beta0": beta0}}})
+        out = case.run(parcels)[dt]
+        self.assertIn("beta0 = %g" % beta0, case.log)
+        nSticking = 0
+        for deg, p in zip(angles, out):
+            th = math.radians(deg)
+            vt, vn = v * math.sin(th), v * math.cos(th)
+            self.assertAlmostEqual(p.U[2] / (e * vn), 1, delta=1e-9, msg=deg)
+            if math.tan(th) < tan_c:
+                nSticking += 1
+                self.assertAlmostEqual(p.U[0] / vt, 1 - 2 / 7 * (1 + beta0), delta=1e-9, msg=deg)
+                self.assertAlmostEqual(p.omega[1] * r / vt, 5 / 7 * (1 + beta0), delta=1e-9, msg=deg)
+                # the contact point rebounds at -beta0 v_t
+                self.assertAlmostEqual((p.U[0] - r * p.omega[1]) / vt, -beta0, delta=1e-9, msg=deg)
+            else:
+                self.assertAlmostEqual(p.U[0] / vt, 1 - f * (1 + e) / math.tan(th), delta=1e-9, msg=deg)
+                self.assertAlmostEqual(p.omega[1] * r / (2.5 * f * (1 + e) * vn), 1, delta=1e-9, msg=deg)
+        self.assertGreater(nSticking, 1)
+        self.assertLess(nSticking, len(angles) - 1)
 
 
 class Bouncing(SolverTest):
