@@ -33,7 +33,7 @@ endfunction()
 
 tc_solver_test(test_badInput BadInput)
 
-foreach(class HeadOn ObliquePairs WallAngles Bouncing NewtonsCradle FastPair
+foreach(class HeadOn ObliquePairs WallAngles SymmetryPlanes Bouncing NewtonsCradle FastPair
         AdjustableTimeStep)
     tc_solver_test(test_trajectory ${class})
 endforeach()

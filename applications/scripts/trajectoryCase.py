@@ -80,7 +80,7 @@ class BoxCase:
                  deltaT=1e-4, endTime=1e-3, writeInterval=1, g=(0, 0, 0),
                  collisionModel="trajectory", coeffs=None,
                  patchInteraction=None, forces=(), solver="icoUncoupledKinematicParcelFoam",
-                 extraCloud="", periodic=""):
+                 extraCloud="", periodic="", symmetry=""):
         self.path = os.path.abspath(path)
         self.size = size
         self.cells = cells
@@ -96,6 +96,9 @@ class BoxCase:
         self.solver = solver
         self.extraCloud = extraCloud
         self.periodic = periodic     # axes with cyclic patch pairs, e.g. "xyz"
+        # axes whose faces are symmetry patches: <axis>Symmetry0 (the lower
+        # face, type symmetryPlane) and <axis>Symmetry1 (type symmetry)
+        self.symmetry = symmetry
         self.maxDeltaT = deltaT * 20  # DPMFoam: adjustable steps up to this
         self.startFrom = "startTime"
         self.log = ""
@@ -147,6 +150,9 @@ mergePatchPairs ();
                 for name, other, face in (("0", "1", lo), ("1", "0", hi)):
                     out.append("    %sPeriodic%s { type cyclic; neighbourPatch %sPeriodic%s;"
                                " faces (%s); }" % (axis, name, axis, other, face))
+            elif axis in self.symmetry:
+                out.append("    %sSymmetry0 { type symmetryPlane; faces (%s); }" % (axis, lo))
+                out.append("    %sSymmetry1 { type symmetry; faces (%s); }" % (axis, hi))
             else:
                 walls += [lo, hi]
         if walls:
@@ -244,12 +250,14 @@ relaxationFactors { equations { ".*" 1; } }
             foam_file(os.path.join(self.path, "0/U.air"), "volVectorField", "U.air", """
 dimensions [0 1 -1 0 0 0 0];
 internalField uniform (0 0 0);
-boundaryField { walls { type noSlip; } ".*Periodic.*" { type cyclic; } }
+boundaryField { walls { type noSlip; } ".*Periodic.*" { type cyclic; }
+    ".*Symmetry0" { type symmetryPlane; } ".*Symmetry1" { type symmetry; } }
 """)
             foam_file(os.path.join(self.path, "0/p"), "volScalarField", "p", """
 dimensions [0 2 -2 0 0 0 0];
 internalField uniform 0;
-boundaryField { walls { type fixedFluxPressure; value uniform 0; } ".*Periodic.*" { type cyclic; } }
+boundaryField { walls { type fixedFluxPressure; value uniform 0; } ".*Periodic.*" { type cyclic; }
+    ".*Symmetry0" { type symmetryPlane; } ".*Symmetry1" { type symmetry; } }
 """)
             return
         self._writeFluidIco()
@@ -267,7 +275,8 @@ boundaryField { walls { type fixedFluxPressure; value uniform 0; } ".*Periodic.*
         foam_file(os.path.join(self.path, "0/U"), "volVectorField", "U", """
 dimensions [0 1 -1 0 0 0 0];
 internalField uniform (0 0 0);
-boundaryField { walls { type noSlip; } ".*Periodic.*" { type cyclic; } }
+boundaryField { walls { type noSlip; } ".*Periodic.*" { type cyclic; }
+    ".*Symmetry0" { type symmetryPlane; } ".*Symmetry1" { type symmetry; } }
 """)
 
     def _writeCloud(self):

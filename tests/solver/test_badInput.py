@@ -61,6 +61,11 @@ class BadInput(unittest.TestCase):
                                           "walls": {"floor": {"e": 0.8, "mu": 0.1}}},
                          ["walls entry 'floor' matches no patch", "walls"])
 
+    def test_wallsRegexMatchesNoHandledPatch(self):
+        self.expectFatal("wallsRegexNoMatch", {"e": 0.9, "mu": 0.3,
+                                               "walls": {'"floor.*"': {"e": 0.8, "mu": 0.1}}},
+                         ["floor.*", "matches no wall, symmetry or symmetryPlane patch"])
+
     def test_unknownWallKeyword(self):
         self.expectFatal("wallKeyword", {"e": 0.9, "mu": 0.3,
                                          "walls": {"walls": {"e": 0.8, "mu": 0.1, "f": 0.3}}},

@@ -391,3 +391,78 @@ class AdjustableTimeStep(SolverTest):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class SymmetryPlanes(SolverTest):
+    """A quasi-2D slab six diameters thick with symmetry patches front and
+    back (as the stock Goldschmidt bed): listed in `walls`, the sphere
+    surface bounces off them with the entry's e and mu. The front is a
+    symmetryPlane patch given e = 1, mu = 0 (the exact mirror: the normal
+    velocity reversed, nothing else changed); the back is a symmetry patch
+    given e = 0.8, mu = 0.25 (the wall closed forms of WallAngles)."""
+
+    D, H, DT = 0.002, 0.012, 1e-4
+
+    def slab(self, name, walls):
+        return self.case(name, size=(0.1, 0.1, self.H), cells=(10, 10, 2), deltaT=self.DT,
+                         endTime=self.DT, symmetry="z",
+                         coeffs={"e": 0.9, "mu": 0.3, "walls": walls})
+
+    def parcels(self):
+        r, v, dt = self.D / 2, 2.0, self.DT
+        out = []
+        for k, deg in enumerate((10, 30, 60)):
+            th = math.radians(deg)
+            vt, vn = v * math.sin(th), v * math.cos(th)
+            # one towards the front (z = 0), one towards the back (z = H),
+            # each touching at half the step
+            out.append(Parcel((0.02, 0.02 + 0.02 * k, r + vn * 0.5 * dt), (vt, 0, -vn), d=self.D))
+            out.append(Parcel((0.06, 0.02 + 0.02 * k, self.H - r - vn * 0.5 * dt), (vt, 0, vn),
+                              d=self.D))
+        return out
+
+    def test_bounceOffSymmetryPatches(self):
+        e, f = 0.8, 0.25
+        case = self.slab("slab", {"zSymmetry0": {"e": 1, "mu": 0},
+                                  "zSymmetry1": {"e": e, "mu": f}})
+        parcels = self.parcels()
+        out = case.run(parcels)[self.DT]
+        r, v, dt = self.D / 2, 2.0, self.DT
+        tan_c = 3.5 * f * (1 + e)
+        for k, deg in enumerate((10, 30, 60)):
+            th = math.radians(deg)
+            vt, vn = v * math.sin(th), v * math.cos(th)
+            front, back = out[2 * k], out[2 * k + 1]
+            # mirror: reflected normal velocity, the rest untouched, the
+            # sphere surface (not the centre) touched the plane
+            self.assertVecClose(front.U, (vt, 0, vn), 1e-12, "front U %d" % deg)
+            self.assertVecClose(front.omega, (0, 0, 0), 1e-12, "front omega")
+            self.assertAlmostEqual(front.x[2], r + vn * 0.5 * dt, delta=1e-12)
+            # the back with friction: closed forms (n = +z, the sphere moves +x)
+            self.assertAlmostEqual(back.U[2] / (-e * vn), 1, delta=1e-9, msg=deg)
+            if math.tan(th) < tan_c:
+                self.assertAlmostEqual(back.U[0] / vt, 5 / 7, delta=1e-9, msg=deg)
+                self.assertAlmostEqual(abs(back.omega[1]) * r / vt, 5 / 7, delta=1e-9, msg=deg)
+            else:
+                self.assertAlmostEqual(back.U[0] / vt, 1 - f * (1 + e) / math.tan(th), delta=1e-9,
+                                       msg=deg)
+            self.assertAlmostEqual(back.x[2], self.H - r - e * vn * 0.5 * dt, delta=1e-12)
+        self.assertEqual(collisionsDat(case)[-1][10], 6)   # wall collisions
+        self.assertIn("trajectory wall patch zSymmetry0", case.log)
+        self.assertIn("trajectory wall patch zSymmetry1", case.log)
+
+    def test_regexRunsDecomposedAsSerially(self):
+        """walls { ".*" {..} } selects the wall and symmetry patches, not the
+        processor patches: the same dictionary runs on 2 ranks, same states."""
+        walls = {'".*"': {"e": 0.8, "mu": 0.25}}
+        serial = self.slab("regexSerial", walls).run(self.parcels())[self.DT]
+        case = self.slab("regexParallel", walls)
+        parallel = case.run(self.parcels(), nProcs=2)[self.DT]
+        self.assertEqual(len(parallel), len(serial))
+        for a, b in zip(serial, parallel):
+            self.assertVecClose(a.x, b.x, 1e-10, "x")
+            self.assertVecClose(a.U, b.U, 1e-10, "U")
+        for p in serial:
+            self.assertLess(abs(p.U[2]), 2.0)   # every one bounced
+        for name in ("walls", "zSymmetry0", "zSymmetry1"):
+            self.assertIn("trajectory wall patch " + name, case.log)

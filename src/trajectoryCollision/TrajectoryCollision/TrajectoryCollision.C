@@ -5,6 +5,8 @@
 
 #include "TrajectoryCollision.H"
 #include "wallPolyPatch.H"
+#include "symmetryPolyPatch.H"
+#include "symmetryPlanePolyPatch.H"
 #include "wordRes.H"
 #include "globalMeshData.H"
 #include "globalIndexAndTransform.H"
@@ -19,6 +21,16 @@ namespace Foam
 {
 namespace trajectoryCollisionDetail
 {
+
+//- A patch whose faces the model can handle: a wall, or a symmetry plane
+//  (the sphere surface bounces off it with its walls entry's law)
+inline bool handledPatch(const polyPatch& pp)
+{
+    return
+        isA<wallPolyPatch>(pp)
+     || isA<symmetryPolyPatch>(pp)
+     || isA<symmetryPlanePolyPatch>(pp);
+}
 
 inline hardSphere::Vector toEigen(const vector& v)
 {
@@ -282,7 +294,10 @@ void Foam::TrajectoryCollision<CloudType>::readCoeffs()
     const dictionary& wallsDict = dict.subDict("walls");
     const polyBoundaryMesh& patches = this->owner().mesh().boundaryMesh();
 
-    // Every entry must be a dictionary and match at least one patch
+    // Every entry must be a dictionary. A literal patch name must be a patch
+    // the model can handle (a wall or a symmetry plane); a regex selects
+    // among those patches (so that ".*" runs decomposed as it runs serially:
+    // processor and other patches are not candidates) and must select one.
     for (const entry& e : wallsDict)
     {
         const word where(context + ".walls." + e.keyword());
@@ -295,32 +310,51 @@ void Foam::TrajectoryCollision<CloudType>::readCoeffs()
         }
         checkKeywords(e.dict(), wordList({"e", "mu", "beta0"}), where);
 
-        const labelList matched(patches.indices(e.keyword(), false));
-        if (matched.empty())
+        if (e.keyword().isPattern())
+        {
+            bool any = false;
+            for (const label patchi : patches.indices(e.keyword(), false))
+            {
+                any = any || handledPatch(patches[patchi]);
+            }
+            if (!any)
+            {
+                FatalIOErrorInFunction(wallsDict)
+                    << "walls entry '" << e.keyword() << "' matches no wall,"
+                    << " symmetry or symmetryPlane patch." << nl
+                    << "    Patches of the mesh: " << patches.names()
+                    << exit(FatalIOError);
+            }
+            continue;
+        }
+
+        const label patchi = patches.findPatchID(e.keyword());
+        if (patchi < 0)
         {
             FatalIOErrorInFunction(wallsDict)
                 << "walls entry '" << e.keyword() << "' matches no patch."
                 << nl << "    Patches of the mesh: " << patches.names()
                 << exit(FatalIOError);
         }
-        for (const label patchi : matched)
+        if (!handledPatch(patches[patchi]))
         {
-            if (!isA<wallPolyPatch>(patches[patchi]))
-            {
-                FatalIOErrorInFunction(wallsDict)
-                    << "walls entry '" << e.keyword() << "' matches patch '"
-                    << patches[patchi].name() << "' of type "
-                    << patches[patchi].type() << "; only wall patches can be"
-                    << " handled by the trajectory model"
-                    << exit(FatalIOError);
-            }
+            FatalIOErrorInFunction(wallsDict)
+                << "walls entry '" << e.keyword() << "' names patch '"
+                << patches[patchi].name() << "' of type "
+                << patches[patchi].type() << "; only wall, symmetry and"
+                << " symmetryPlane patches can be handled by the trajectory"
+                << " model" << exit(FatalIOError);
         }
     }
 
-    // Each patch takes the entry that the dictionary's own matching picks
-    // (exact name first, then the last matching regex)
+    // Each handled patch takes the entry that the dictionary's own matching
+    // picks (exact name first, then the last matching regex)
     forAll(patches, patchi)
     {
+        if (!handledPatch(patches[patchi]))
+        {
+            continue;
+        }
         const entry* ePtr =
             wallsDict.findEntry(patches[patchi].name(), keyType::REGEX);
         if (!ePtr)

@@ -20,9 +20,11 @@ Description
     states at the end of each step are those of an exact event-driven
     solution. Each collision applies restitution (e) and Coulomb friction
     (mu) with the sliding and the sticking (rolling) regimes, and spins the
-    particles. Wall patches listed in "walls" are hit by the sphere surface
-    (face interiors, edges, corners) with their own e and mu; the other
-    patches are left to the patchInteractionModel.
+    particles. Wall, symmetry and symmetryPlane patches listed in "walls"
+    are hit by the sphere surface (face interiors, edges, corners) with
+    their own e and mu (and beta0); a regex entry selects among those
+    patches only, so processor patches never match. The other patches are
+    left to the patchInteractionModel.
 
     The step's collisions are resolved at its start (in nSubCycles(), once
     per time index), and the result is handed to the cloud's two velocity
@@ -73,6 +75,7 @@ Usage
         {
             "wall.*" { e 0.8; mu 0.25; }   // patch names or regexes;
                             //   each entry may have its own beta0
+            front { e 1; mu 0; }  // a symmetryPlane patch: the mirror
         }
         rotation  true;     // optional, default true: spin and friction
                             //   torque; false: spins neither used nor changed
