@@ -12,6 +12,7 @@ add_executable(hardSphereTests
     unit/erosionTest.cpp
     unit/referenceTest.cpp
     unit/tangentialRestitutionTest.cpp
+    unit/wallFaceTest.cpp
 )
 target_link_libraries(hardSphereTests PRIVATE hardSphere GTest::gtest_main Threads::Threads)
 gtest_discover_tests(hardSphereTests PROPERTIES LABELS "unit")

@@ -1,16 +1,25 @@
 // hardSphere: when does a moving sphere's surface first touch a wall face?
 //
-// A face is a planar polygon with a unit normal pointing into the domain.
-// The sphere touches the face's interior (plane contact whose touching
-// point lies inside the polygon), one of its edges (the foot of the contact
-// lies on the segment), or one of its corners. The earliest of these is the
+// A face is a polygon with a unit normal pointing into the domain. The
+// sphere touches the face's interior (plane contact whose touching point
+// lies inside the polygon), one of its edges (the foot of the contact lies
+// on the segment), or one of its corners. The earliest of these is the
 // contact; the contact normal points from the sphere centre to the touching
 // point, as the closure expects.
+//
+// Convex planar faces (those of hex, prism and tet meshes) are tested as
+// one polygon. A non-convex or warped face (snappyHexMesh and polyhedral
+// meshes make them) is split into triangles by ear clipping in its mean
+// plane, each triangle with its own plane: the face's surface is then the
+// union of the triangles, its edges the triangles' edges (a diagonal of a
+// warped face is a ridge or a valley of that surface) and its corners the
+// polygon's points.
 #pragma once
 
 #include "contactTime.hpp"
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <vector>
 
@@ -25,9 +34,115 @@ struct WallFace
     Vector normal = Vector::UnitZ();   //!< unit, pointing into the domain
     Vector velocity = Vector::Zero();  //!< wall surface velocity
     int law = 0;                       //!< index of its ContactLaw
+
+    //- Triangles (point indices, counter-clockwise seen from the domain) of
+    //  a non-convex or warped face; empty for a convex planar face
+    std::vector<std::array<int, 3>> triangles;
+
+    //- Largest distance of a point from the plane (centre, normal)
+    double warp = 0;
 };
 
-//- A face from its points, with its centre taken as the points' mean.
+namespace detail {
+
+//- Twice the signed area of the triangle abc seen along n
+inline double signedArea(const Vector& a, const Vector& b, const Vector& c, const Vector& n)
+{
+    return (b - a).cross(c - a).dot(n);
+}
+
+//- Is the face convex seen along its normal (every turn to the left)?
+inline bool isConvex(const std::vector<Vector>& points, const Vector& n, double tolerance)
+{
+    const std::size_t m = points.size();
+    for (std::size_t k = 0; k < m; ++k)
+    {
+        const Vector& a = points[(k + m - 1) % m];
+        const Vector& b = points[k];
+        const Vector& c = points[(k + 1) % m];
+        if (signedArea(a, b, c, n) < -tolerance)
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
+//- Is p inside the triangle abc seen along n (edges included)?
+inline bool insideTriangle
+(
+    const Vector& a, const Vector& b, const Vector& c,
+    const Vector& p, const Vector& n, double tolerance
+)
+{
+    return signedArea(a, b, p, n) >= -tolerance
+        && signedArea(b, c, p, n) >= -tolerance
+        && signedArea(c, a, p, n) >= -tolerance;
+}
+
+//- Ear clipping of a simple polygon, counter-clockwise seen along n; a
+//  polygon with no ear left (degenerate) is closed by a fan.
+inline std::vector<std::array<int, 3>> earClip
+(
+    const std::vector<Vector>& points,
+    const Vector& n,
+    double tolerance
+)
+{
+    std::vector<int> left(points.size());
+    for (std::size_t k = 0; k < left.size(); ++k) left[k] = int(k);
+
+    std::vector<std::array<int, 3>> triangles;
+    while (left.size() > 3)
+    {
+        const std::size_t m = left.size();
+        bool clipped = false;
+        for (std::size_t k = 0; k < m && !clipped; ++k)
+        {
+            const int ia = left[(k + m - 1) % m], ib = left[k], ic = left[(k + 1) % m];
+            const Vector& a = points[ia];
+            const Vector& b = points[ib];
+            const Vector& c = points[ic];
+            if (!(signedArea(a, b, c, n) > tolerance))
+            {
+                continue;   // a reflex or flat corner is no ear
+            }
+            bool empty = true;
+            for (const int j : left)
+            {
+                // a point on the ear's boundary also blocks it: the
+                // diagonal would pass through it
+                if (j != ia && j != ib && j != ic
+                 && insideTriangle(a, b, c, points[j], n, tolerance))
+                {
+                    empty = false;
+                    break;
+                }
+            }
+            if (empty)
+            {
+                triangles.push_back({ia, ib, ic});
+                left.erase(left.begin() + k);
+                clipped = true;
+            }
+        }
+        if (!clipped)
+        {
+            for (std::size_t k = 1; k + 1 < left.size(); ++k)
+            {
+                triangles.push_back({left[0], left[k], left[k + 1]});
+            }
+            return triangles;
+        }
+    }
+    triangles.push_back({left[0], left[1], left[2]});
+    return triangles;
+}
+
+} // namespace detail
+
+//- A face from its points, with its centre taken as the points' mean. A
+//  non-convex or warped face is split into triangles.
 inline WallFace makeWallFace
 (
     std::vector<Vector> points,
@@ -43,6 +158,19 @@ inline WallFace makeWallFace
     face.normal = normal;
     face.velocity = velocity;
     face.law = law;
+
+    double size = 0;
+    for (const Vector& p : face.points)
+    {
+        face.warp = std::max(face.warp, std::abs((p - face.centre).dot(normal)));
+        size = std::max(size, (p - face.centre).norm());
+    }
+    // Round-off of the mesh points: relative 1e-12 of the face's size
+    const bool planar = face.warp <= 1e-12*size;
+    if (!planar || !detail::isConvex(face.points, normal, 1e-12*size*size))
+    {
+        face.triangles = detail::earClip(face.points, normal, 1e-14*size*size);
+    }
     return face;
 }
 
@@ -87,13 +215,114 @@ inline void keepEarliest(std::optional<WallTouch>& best, double s, const Vector&
     }
 }
 
+//- Unit normal of a face triangle, on the domain side
+inline Vector triangleNormal(const WallFace& face, const std::array<int, 3>& t)
+{
+    const Vector& a = face.points[t[0]];
+    return (face.points[t[1]] - a).cross(face.points[t[2]] - a).normalized();
+}
+
+//- Earliest touch of a split (non-convex or warped) face: each triangle's
+//  interior, every triangle edge and every point.
+inline std::optional<WallTouch> triangulatedContact
+(
+    const WallFace& face,
+    const Vector& x,
+    const Vector& v,
+    double r,
+    double horizon
+)
+{
+    std::optional<WallTouch> best;
+    const auto tolerance = [](const Vector& a, const Vector& b, const Vector& c)
+    {
+        const double size = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+        return 1e-12*size*size;
+    };
+    for (const auto& t : face.triangles)
+    {
+        const Vector& a = face.points[t[0]];
+        const Vector& b = face.points[t[1]];
+        const Vector& c = face.points[t[2]];
+        const Vector n = triangleNormal(face, t);
+        if (auto s = spherePlaneContactTime(x, v, r, a, n, horizon))
+        {
+            const Vector centre = x + *s*v;
+            const Vector foot = centre - (centre - a).dot(n)*n;
+            if (insideTriangle(a, b, c, foot, n, tolerance(a, b, c)))
+            {
+                keepEarliest(best, *s, -n);
+            }
+        }
+        for (int k = 0; k < 3; ++k)
+        {
+            const Vector& p = face.points[t[k]];
+            const Vector& q = face.points[t[(k + 1) % 3]];
+            const double length = (q - p).norm();
+            const Vector along = (q - p)/length;
+            if (auto s = sphereLineContactTime(x, v, r, p, along, horizon))
+            {
+                const Vector centre = x + *s*v;
+                const double l = (centre - p).dot(along);
+                if (l >= 0 && l <= length)
+                {
+                    keepEarliest(best, *s, (p + l*along - centre).normalized());
+                }
+            }
+        }
+    }
+    for (const Vector& p : face.points)
+    {
+        if (auto s = spherePointContactTime(x, v, r, p, horizon))
+        {
+            keepEarliest(best, *s, (p - (x + *s*v)).normalized());
+        }
+    }
+    return best;
+}
+
+//- The point of a split face nearest to x: the nearest over its triangles.
+inline Vector closestPointOnTriangles(const WallFace& face, const Vector& x)
+{
+    Vector best = face.points.front();
+    double bestDistance = std::numeric_limits<double>::max();
+    for (const auto& t : face.triangles)
+    {
+        const Vector& a = face.points[t[0]];
+        const Vector& b = face.points[t[1]];
+        const Vector& c = face.points[t[2]];
+        const Vector n = triangleNormal(face, t);
+        Vector p = x - (x - a).dot(n)*n;
+        if (!insideTriangle(a, b, c, p, n, 0))
+        {
+            // nearest point of the triangle's edges
+            double edgeDistance = std::numeric_limits<double>::max();
+            for (const auto& [e0, e1] : {std::pair{&a, &b}, {&b, &c}, {&c, &a}})
+            {
+                const Vector ab = *e1 - *e0;
+                const double l = std::clamp((x - *e0).dot(ab)/ab.squaredNorm(), 0.0, 1.0);
+                const Vector q = *e0 + l*ab;
+                if ((x - q).norm() < edgeDistance)
+                {
+                    edgeDistance = (x - q).norm();
+                    p = q;
+                }
+            }
+        }
+        if ((x - p).norm() < bestDistance)
+        {
+            bestDistance = (x - p).norm();
+            best = p;
+        }
+    }
+    return best;
+}
+
 } // namespace detail
 
 //- Earliest touch within [0, horizon] of the sphere (centre x, velocity u,
-//  radius r) with the face, or nullopt. Faces are taken as convex (mesh
-//  faces of hex/prism/tet meshes are; a non-convex face is still handled
-//  correctly through its edges and corners, only its interior test is
-//  conservative).
+//  radius r) with the face, or nullopt. Any face: convex planar ones as a
+//  polygon, the others through their triangles.
 inline std::optional<WallTouch> wallContact
 (
     const WallFace& face,
@@ -109,11 +338,22 @@ inline std::optional<WallTouch> wallContact
 
     // The face, its edges and corners lie in its plane: a path that stays
     // farther than r from the plane, or runs behind it, touches none of them
+    // (a warped face's points lie within warp of that plane)
     const double heightNow = (x - p0).dot(face.normal);
     const double heightEnd = heightNow + horizon*v.dot(face.normal);
-    if (std::min(heightNow, heightEnd) > r || heightNow < 0)
+    if (std::min(heightNow, heightEnd) > r + face.warp || heightNow < -face.warp)
     {
         return std::nullopt;
+    }
+
+    if (!face.triangles.empty())
+    {
+        auto touch = detail::triangulatedContact(face, x, v, r, horizon);
+        if (touch && (x + touch->time*v - p0).dot(face.normal) < -face.warp)
+        {
+            return std::nullopt;
+        }
+        return touch;
     }
 
     if (auto s = spherePlaneContactTime(x, v, r, p0, face.normal, horizon))
@@ -163,6 +403,10 @@ inline std::optional<WallTouch> wallContact
 //- The point of the face polygon (interior, edges, corners) nearest to x.
 inline Vector closestPointOnFace(const WallFace& face, const Vector& x)
 {
+    if (!face.triangles.empty())
+    {
+        return detail::closestPointOnTriangles(face, x);
+    }
     const double height = (x - face.centre).dot(face.normal);
     const Vector foot = x - height*face.normal;
     if (detail::insidePolygon(face, foot))
@@ -192,6 +436,10 @@ inline Vector closestPointOnFace(const WallFace& face, const Vector& x)
 //- Distance from point x to the face polygon (interior, edges, corners).
 inline double distanceToFace(const WallFace& face, const Vector& x)
 {
+    if (!face.triangles.empty())
+    {
+        return (x - detail::closestPointOnTriangles(face, x)).norm();
+    }
     const double height = (x - face.centre).dot(face.normal);
     const Vector foot = x - height*face.normal;
     if (detail::insidePolygon(face, foot))
