@@ -39,6 +39,11 @@ foreach(class HeadOn ObliquePairs WallAngles SymmetryPlanes Bouncing NewtonsCrad
     tc_solver_test(test_trajectory ${class})
 endforeach()
 
+# Wall faces of any shape: an obstacle's edge and corner, a non-convex face
+foreach(class ObstacleEdgeAndCorner NonConvexFace)
+    tc_solver_test(test_walls ${class})
+endforeach()
+
 # Stiff and extreme cases (each prints RESULT lines for the README table)
 foreach(class RestingContact InelasticCollapse ExtremeParameters Overlaps
         TimeStepConvergence)
