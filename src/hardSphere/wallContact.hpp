@@ -215,6 +215,41 @@ inline void keepEarliest(std::optional<WallTouch>& best, double s, const Vector&
     }
 }
 
+//- Keep the touch of the segment pq (an edge) if it is the earliest yet
+inline void touchEdge
+(
+    std::optional<WallTouch>& best,
+    const Vector& x, const Vector& v, double r,
+    const Vector& p, const Vector& q, double horizon
+)
+{
+    const double length = (q - p).norm();
+    const Vector along = (q - p)/length;
+    if (auto s = sphereLineContactTime(x, v, r, p, along, horizon))
+    {
+        const Vector centre = x + *s*v;
+        const double l = (centre - p).dot(along);
+        if (l >= 0 && l <= length)
+        {
+            keepEarliest(best, *s, (p + l*along - centre).normalized());
+        }
+    }
+}
+
+//- Keep the touch of the point p (a corner) if it is the earliest yet
+inline void touchCorner
+(
+    std::optional<WallTouch>& best,
+    const Vector& x, const Vector& v, double r,
+    const Vector& p, double horizon
+)
+{
+    if (auto s = spherePointContactTime(x, v, r, p, horizon))
+    {
+        keepEarliest(best, *s, (p - (x + *s*v)).normalized());
+    }
+}
+
 //- Unit normal of a face triangle, on the domain side
 inline Vector triangleNormal(const WallFace& face, const std::array<int, 3>& t)
 {
@@ -256,27 +291,12 @@ inline std::optional<WallTouch> triangulatedContact
         }
         for (int k = 0; k < 3; ++k)
         {
-            const Vector& p = face.points[t[k]];
-            const Vector& q = face.points[t[(k + 1) % 3]];
-            const double length = (q - p).norm();
-            const Vector along = (q - p)/length;
-            if (auto s = sphereLineContactTime(x, v, r, p, along, horizon))
-            {
-                const Vector centre = x + *s*v;
-                const double l = (centre - p).dot(along);
-                if (l >= 0 && l <= length)
-                {
-                    keepEarliest(best, *s, (p + l*along - centre).normalized());
-                }
-            }
+            touchEdge(best, x, v, r, face.points[t[k]], face.points[t[(k + 1) % 3]], horizon);
         }
     }
     for (const Vector& p : face.points)
     {
-        if (auto s = spherePointContactTime(x, v, r, p, horizon))
-        {
-            keepEarliest(best, *s, (p - (x + *s*v)).normalized());
-        }
+        touchCorner(best, x, v, r, p, horizon);
     }
     return best;
 }
@@ -370,25 +390,8 @@ inline std::optional<WallTouch> wallContact
     const std::size_t n = face.points.size();
     for (std::size_t k = 0; k < n; ++k)
     {
-        const Vector& a = face.points[k];
-        const Vector& b = face.points[(k + 1) % n];
-        const double length = (b - a).norm();
-        const Vector t = (b - a)/length;
-        if (auto s = sphereLineContactTime(x, v, r, a, t, horizon))
-        {
-            const Vector centre = x + *s*v;
-            const double along = (centre - a).dot(t);
-            if (along >= 0 && along <= length)
-            {
-                const Vector touching = a + along*t;
-                detail::keepEarliest(best, *s, (touching - centre).normalized());
-            }
-        }
-        if (auto s = spherePointContactTime(x, v, r, a, horizon))
-        {
-            const Vector centre = x + *s*v;
-            detail::keepEarliest(best, *s, (a - centre).normalized());
-        }
+        detail::touchEdge(best, x, v, r, face.points[k], face.points[(k + 1) % n], horizon);
+        detail::touchCorner(best, x, v, r, face.points[k], horizon);
     }
 
     // A touch only counts if the sphere approaches the face from its

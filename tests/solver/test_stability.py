@@ -14,17 +14,14 @@ import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "applications", "scripts"))
+sys.path.insert(0, HERE)
 
+from vectors import add, dot, mul, norm, sub  # noqa: E402
 from trajectoryCase import BoxCase, Parcel  # noqa: E402
 
 WORK = os.environ.get("TC_TEST_WORK", os.path.join(tempfile.gettempdir(), "trajectoryCollisionTests"))
 
 
-def add(a, b): return tuple(x + y for x, y in zip(a, b))
-def sub(a, b): return tuple(x - y for x, y in zip(a, b))
-def mul(s, a): return tuple(s * x for x in a)
-def dot(a, b): return sum(x * y for x, y in zip(a, b))
-def norm(a): return math.sqrt(dot(a, a))
 
 
 def energy(parcels, g=(0, 0, 0), rotation=True):

@@ -16,21 +16,14 @@ import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "applications", "scripts"))
+sys.path.insert(0, HERE)
 
+from vectors import add, cross, dot, mul, norm, sub  # noqa: E402
 from trajectoryCase import BoxCase, Parcel  # noqa: E402
 
 WORK = os.environ.get("TC_TEST_WORK", os.path.join(tempfile.gettempdir(), "trajectoryCollisionTests"))
 CENTRE = (0.05, 0.05, 0.05)
 
-
-# ---------------------------------------------------------------- vectors --
-def add(a, b): return tuple(x + y for x, y in zip(a, b))
-def sub(a, b): return tuple(x - y for x, y in zip(a, b))
-def mul(s, a): return tuple(s * x for x in a)
-def dot(a, b): return sum(x * y for x, y in zip(a, b))
-def norm(a): return math.sqrt(dot(a, a))
-def cross(a, b):
-    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
 
 def closure(p1, p2, n, e, f, beta0=0.0):
@@ -194,6 +187,17 @@ class ObliquePairs(SolverTest):
                                        beta0=0.4), "sliding")
 
 
+def floorImpacts(angles, v, r, dt, spacing):
+    """Spheres at speed v, theta degrees from the floor's normal (moving
+    +x), touching the floor z = 0 at half the step, spacing apart in y."""
+    parcels = []
+    for k, deg in enumerate(angles):
+        th = math.radians(deg)
+        vt, vn = v * math.sin(th), v * math.cos(th)
+        parcels.append(Parcel((0.01, 0.005 + spacing * k, r + vn * 0.5 * dt), (vt, 0, -vn), d=2 * r))
+    return parcels
+
+
 class WallAngles(SolverTest):
     """Spheres hitting the floor at 5..85 degrees: DESIGN.md section 7."""
 
@@ -201,12 +205,7 @@ class WallAngles(SolverTest):
         dt, v, r, e, f = 1e-4, 2.0, 0.001, 0.8, 0.25
         tan_c = 3.5 * f * (1 + e)
         angles = list(range(5, 90, 5))
-        parcels = []
-        for k, deg in enumerate(angles):
-            th = math.radians(deg)
-            vt, vn = v * math.sin(th), v * math.cos(th)
-            # touch the floor z = 0 at 0.5 dt
-            parcels.append(Parcel((0.01, 0.005 + 0.005 * k, r + vn * 0.5 * dt), (vt, 0, -vn), d=2 * r))
+        parcels = floorImpacts(angles, v, r, dt, 0.005)
         case = self.case("floor", deltaT=dt, endTime=dt,
                          coeffs={"e": 0.5, "mu": 0.1, "walls": {"walls": {"e": e, "mu": f}},
                                  "erosion": {"patches": ["walls"],
@@ -256,11 +255,7 @@ class WallAngles(SolverTest):
         dt, v, r, e, f, beta0 = 1e-4, 2.0, 0.001, 0.8, 0.25, 0.4
         tan_c = 3.5 * f * (1 + e) / (1 + beta0)
         angles = list(range(5, 90, 10))
-        parcels = []
-        for k, deg in enumerate(angles):
-            th = math.radians(deg)
-            vt, vn = v * math.sin(th), v * math.cos(th)
-            parcels.append(Parcel((0.01, 0.005 + 0.01 * k, r + vn * 0.5 * dt), (vt, 0, -vn), d=2 * r))
+        parcels = floorImpacts(angles, v, r, dt, 0.01)
         case = self.case("floorBeta0", deltaT=dt, endTime=dt,
                          coeffs={"e": 0.5, "mu": 0.1,
                                  "walls": {"walls": {"e": e, "mu": f, "beta0": beta0}}})

@@ -80,9 +80,38 @@ void expectInvariants
 
     if (out.regime == Regime::sticking)
     {
-        EXPECT_LE(contactSlip(a, b, n).norm(), relTol*slipScale(a0, b0))
-            << label << ": slip left after sticking";
+        // ends at -beta0 of the slip before (0 for the seed's closure)
+        EXPECT_LE
+        (
+            (contactSlip(a, b, n)
+           + law.tangentialRestitution*contactSlip(a0, b0, n)).norm(),
+            relTol*slipScale(a0, b0)
+        ) << label << ": slip after sticking is not -beta0 of the slip before";
     }
+}
+
+//- Just below and just above the friction at which the regimes meet, the
+//  outcomes agree to the step in friction (continuity)
+void expectRegimesMeet(RandomPairs& random, double beta0)
+{
+    Sphere a, b;
+    Vector n;
+    random.approachingPair(a, b, n);
+    const double e = random.uniform(0, 1);
+    const double approach = n.dot(a.velocity - b.velocity);
+    const double slip = contactSlip(a, b, n).norm();
+    // f at which f (1+e) (n.G0) = (2/7)(1+beta0)|Gct|
+    const double fThreshold = (2.0/7.0)*(1 + beta0)*slip/((1 + e)*approach);
+    const double eps = 1e-9;
+    const Outcome below = collided(a, b, n, ContactLaw{e, fThreshold*(1 - eps), beta0});
+    const Outcome above = collided(a, b, n, ContactLaw{e, fThreshold*(1 + eps), beta0});
+    ASSERT_EQ(below.regime, Regime::sliding);
+    ASSERT_EQ(above.regime, Regime::sticking);
+    const double scale = slipScale(a, b);
+    ASSERT_LE((below.a.velocity - above.a.velocity).norm(), 10*eps*scale);
+    ASSERT_LE((below.b.velocity - above.b.velocity).norm(), 10*eps*scale);
+    ASSERT_LE(a.radius*(below.a.angularVelocity - above.a.angularVelocity).norm(),
+              10*eps*scale);
 }
 
 } // namespace
@@ -137,24 +166,42 @@ TEST(ClosureProperties, RegimesAgreeAtTheThreshold)
     RandomPairs random(11);
     for (int i = 0; i < 10000; ++i)
     {
+        expectRegimesMeet(random, 0.0);
+    }
+}
+
+TEST(ClosureProperties, TangentialRestitutionConservesAndDissipates)
+{
+    // Walton's beta0 in [-1, 1]: the same invariants, the sticking slip
+    // reversed to -beta0 of itself
+    RandomPairs random(20261215);
+    int nSliding = 0, nSticking = 0;
+    for (int i = 0; i < nRandomCases; ++i)
+    {
         Sphere a, b;
         Vector n;
         random.approachingPair(a, b, n);
-        const double e = random.uniform(0, 1);
-        const double approach = n.dot(a.velocity - b.velocity);
-        const double slip = contactSlip(a, b, n).norm();
-        // f at which f (1+e) (n.G0) = (2/7)|Gct|
-        const double fThreshold = (2.0/7.0)*slip/((1 + e)*approach);
-        const double eps = 1e-9;
-        const Outcome below = collided(a, b, n, ContactLaw{e, fThreshold*(1 - eps)});
-        const Outcome above = collided(a, b, n, ContactLaw{e, fThreshold*(1 + eps)});
-        ASSERT_EQ(below.regime, Regime::sliding);
-        ASSERT_EQ(above.regime, Regime::sticking);
-        const double scale = slipScale(a, b);
-        ASSERT_LE((below.a.velocity - above.a.velocity).norm(), 10*eps*scale);
-        ASSERT_LE((below.b.velocity - above.b.velocity).norm(), 10*eps*scale);
-        ASSERT_LE(a.radius*(below.a.angularVelocity - above.a.angularVelocity).norm(),
-                  10*eps*scale);
+        const ContactLaw law
+        {
+            random.uniform(0, 1), random.uniform(0, 1), random.uniform(-1, 1)
+        };
+        expectInvariants(a, b, n, law, "random case with beta0");
+        (collided(a, b, n, law).regime == Regime::sliding ? nSliding : nSticking)++;
+        if (HasFailure())
+        {
+            FAIL() << "case " << i << " failed";
+        }
+    }
+    EXPECT_GT(nSliding, nRandomCases/10);
+    EXPECT_GT(nSticking, nRandomCases/10);
+}
+
+TEST(ClosureProperties, RegimesAgreeAtTheThresholdWithTangentialRestitution)
+{
+    RandomPairs random(29);
+    for (int i = 0; i < 10000; ++i)
+    {
+        expectRegimesMeet(random, random.uniform(-0.99, 1));
     }
 }
 
