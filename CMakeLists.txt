@@ -21,6 +21,7 @@ target_compile_options(hardSphere INTERFACE -Wall -Wextra)
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(applications/reference)
+add_subdirectory(applications/coreScene)
 
 # Benchmarks (not tests): print figures for README
 add_executable(coreBenchmark applications/benchmarks/coreBenchmark.cpp)
