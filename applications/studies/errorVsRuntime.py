@@ -29,18 +29,44 @@ Foam (trajectoryCase.BoxCase, no fluid forces):
                           Dashpot at several youngsModulus (E) and
                           collisionResolutionSteps (crs); alpha calibrated
                           from a head-on pair so that e matches.
-Run time: the solver's ExecutionTime (CPU s, last line of its log; the
-machine may be shared, CPU time is less disturbed by other jobs than the
-wall clock; both are stored in results.json).
+and without OpenFOAM:
+  trajectory core alone   the physics core (hardSphere's StepResolver) on
+                          the same scene at the same time steps
+                          (build/applications/coreScene/coreScene): what the
+                          model costs without OpenFOAM's tracking
+  LIGGGHTS                the DEM engine of CFDEMcoupling (Debian's
+                          liggghts, run serially; liggghtsCase.py writes
+                          its data file and input script from the same
+                          scene): Hertz-Mindlin (pair_style gran model hertz
+                          tangential history) with the scene's e and mu, E =
+                          1e7, 1e8, 1e9 Pa, dt = T_R/5, T_R/10, T_R/20 of the
+                          Rayleigh time T_R (--liggghts-fractions), box
+                          planes as mesh-free walls, gravity g (1 -
+                          rho_f/rho_p) as the reference; cooling and gravity
+                          scenes. Installed with apt-get (as root) when
+                          missing; --no-liggghts skips it.
+Run time: CPU time of the process that does the work, start-up and output
+included: the solver's ExecutionTime (CPU s, last line of its log), the
+process CPU time of coreScene (clock_gettime, printed by it) and of the
+liggghts process (user + system, from wait4; LIGGGHTS' own "Loop time" is
+stored beside it). The machine may be shared, CPU time is less disturbed by
+other jobs than the wall clock; wall clock times are stored in results.json.
+Cost per particle-step: run time / (spheres x steps), a step being the
+solver's time step times its sub-cycles for pairCollision, the time step
+for the trajectory model, LIGGGHTS' own time step.
 
 Writes doc/errorVsRuntime/{cooling,gravity,falling,haff}.png, table.md,
 summary.md and results.json.
 
     /usr/bin/python3 applications/studies/errorVsRuntime.py [--large]
         [--work DIR] [--replot] [--scenes cooling gravity falling]
+        [--no-liggghts] [--liggghts-fractions 5 10 20 ...]
 
 Needs `source etc/bashrc` and ./Allwmake (plugin, trajectoryParcels,
-build/applications/reference/hardSphereReference).
+build/applications/reference/hardSphereReference,
+build/applications/coreScene/coreScene). The LIGGGHTS input files stay in
+the work folder (default build/cases/errorVsRuntime/<scene>/liggghts_*), and
+one set per scene is copied to doc/errorVsRuntime/liggghts/.
 """
 
 import argparse
@@ -61,9 +87,13 @@ import matplotlib.pyplot as plt  # noqa: E402
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "applications", "scripts"))
 from trajectoryCase import BoxCase, Parcel  # noqa: E402
+import liggghtsCase  # noqa: E402
 
 DOC = os.path.join(ROOT, "doc", "errorVsRuntime")
 REFERENCE = os.path.join(ROOT, "build", "applications", "reference", "hardSphereReference")
+CORE = os.path.join(ROOT, "build", "applications", "coreScene", "coreScene")
+LIGGGHTS_E = (1e7, 1e8, 1e9)
+LIGGGHTS_FRACTIONS = (5, 10, 20)    # dt = T_R / fraction
 RHO_FLUID = 1.2          # BoxCase's rhoInf: the gravity force uses g (1 - rhoc/rho)
 D = 0.001                # sphere diameter [m]
 RHO = 2500.0
@@ -167,6 +197,7 @@ def scene_cooling(large):
                 pairVariants=[(1e6, 4, [tEnd / 15, tEnd / 150]), (1e6, 12, [tEnd / 15]),
                               (1e7, 4, [tEnd / 15])]
                 + ([(1e7, 12, [tEnd / 15]), (1e8, 12, [tEnd / 15])] if large else []),
+                liggghts=True,
                 haff=dict(tau=tau, nu=nuActual, g0=g0, T0=T0))
 
 
@@ -180,7 +211,8 @@ def scene_gravity(large):
     return dict(name="gravity", parcels=parcels, size=L, cells=(4, 4, 8), g=(0, 0, -9.81),
                 e=0.9, mu=0.0, wallE=0.9, wallMu=0.0, tEnd=tEnd, nOut=10,
                 trajDt=[tEnd / 10 / k for k in ((1, 4, 20, 100) if not large else (1, 4, 20, 100, 400))],
-                pairVariants=[(E, crs, [tEnd / 10, tEnd / 100]) for E in (1e6, 1e7, 1e8) for crs in (4, 12)])
+                pairVariants=[(E, crs, [tEnd / 10, tEnd / 100]) for E in (1e6, 1e7, 1e8) for crs in (4, 12)],
+                liggghts=True)
 
 
 def scene_falling(large):
@@ -194,7 +226,8 @@ def scene_falling(large):
                 e=0.9, mu=0.0, wallE=0.9, wallMu=0.0, tEnd=tEnd, nOut=8,
                 trajDt=[tEnd / 8 / k for k in ((1, 4, 20, 100) if not large else (1, 4, 20, 100, 400))],
                 pairVariants=[(E, crs, [tEnd / 8, tEnd / 80] if E * crs < 1e9 else [tEnd / 8])
-                              for E in (1e6, 1e7, 1e8) for crs in (4, 12)])
+                              for E in (1e6, 1e7, 1e8) for crs in (4, 12)],
+                liggghts=False)
 
 
 SCENES = {"cooling": scene_cooling, "gravity": scene_gravity, "falling": scene_falling}
@@ -321,13 +354,121 @@ def run_variant(scene, work, family, dt, ref, E=1e8, crs=None, alphas=None):
     counts = collision_totals(case) if family != "pair" else (None, None)
     res = norms(scene, times, X, U, counts[0], counts[1], ref)
     sub = re.findall(r"(\d+) move-collide subCycles", case.log)
+    subCycles = int(sub[-1]) if sub else 1
     res.update(family=family, label=label, dt=dt, E=E, crs=crs, runTime=cpu, clockTime=clock,
-               subCycles=int(sub[-1]) if sub else 1)
+               subCycles=subCycles,
+               particleSteps=len(scene["parcels"]) * steps * nOut * subCycles)
+    res["costPerParticleStep"] = cpu / res["particleSteps"]
     print("    %-34s dt %-9.3g cpu %7.2f s  errT %.3e  errX %.3e  errCount %s" % (
         label, dt, cpu, res["errT"], res["errX"],
         "%.3e" % res["errCount"] if "errCount" in res else "-"))
     sys.stdout.flush()
     return res
+
+
+def output_times(scene):
+    dtOut = scene["tEnd"] / scene["nOut"]
+    return [dtOut * k for k in range(0, scene["nOut"] + 1)]
+
+
+def run_core(scene, work, dt, ref):
+    """The physics core alone (coreScene) on the reference's scene.dat."""
+    path = os.path.join(work, scene["name"], "core_dt%.3g" % dt)
+    os.makedirs(path, exist_ok=True)
+    sceneFile = os.path.join(work, scene["name"], "reference", "scene.dat")
+    args = [CORE, "-scene", sceneFile, "-box"] + ["%r" % c for c in scene["size"]] + [
+        "-e", repr(scene["e"]), "-mu", repr(scene["mu"]), "-wallE", repr(scene["wallE"]),
+        "-wallMu", repr(scene["wallMu"]), "-g"] + ["%r" % c for c in g_effective(scene)] + [
+        "-dt", repr(dt), "-times"] + ["%r" % t for t in output_times(scene)] + [
+        "-out", "states.dat", "-counts", "counts.dat"]
+    t0 = time.time()
+    r = subprocess.run(args, cwd=path, capture_output=True, text=True)
+    wall = time.time() - t0
+    with open(os.path.join(path, "log.coreScene"), "w") as f:
+        f.write(" ".join(args) + "\n" + r.stdout + r.stderr)
+    if r.returncode != 0:
+        raise RuntimeError("coreScene failed: %s %s" % (r.stdout, r.stderr))
+    m = re.search(r"^cpu (\S+) s, particle-steps (\d+)", r.stdout, re.M)
+    cpu, particleSteps = float(m.group(1)), int(m.group(2))
+    times, X, U = as_arrays(read_dump(os.path.join(path, "states.dat")))
+    counts = np.atleast_2d(np.loadtxt(os.path.join(path, "counts.dat")))
+    res = norms(scene, times, X, U, counts[-1, 1], counts[-1, 2], ref)
+    res.update(family="core", label="trajectory core alone", dt=dt, E=None, crs=None, runTime=cpu,
+               clockTime=wall, subCycles=1, particleSteps=particleSteps,
+               costPerParticleStep=cpu / particleSteps)
+    print("    %-34s dt %-9.3g cpu %7.2f s  errT %.3e  errX %.3e  errCount %.3e" % (
+        res["label"], dt, cpu, res["errT"], res["errX"], res["errCount"]))
+    sys.stdout.flush()
+    return res
+
+
+def ensure_liggghts():
+    """liggghts on PATH, installed with apt-get (as root) when missing."""
+    if liggghtsCase.installed():
+        return
+    if os.geteuid() != 0:
+        sys.exit("liggghts is not installed and this is not root: run as root "
+                 "`apt-get update && apt-get install -y liggghts`, or pass --no-liggghts")
+    print("installing liggghts (apt-get)")
+    env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
+    for cmd in (["apt-get", "update"], ["apt-get", "install", "-y", "liggghts"]):
+        r = subprocess.run(cmd, env=env, capture_output=True, text=True)
+        if r.returncode != 0:
+            sys.exit("%s failed:\n%s" % (" ".join(cmd), (r.stdout + r.stderr)[-2000:]))
+    if not liggghtsCase.installed():
+        sys.exit("liggghts still not runnable after apt-get install")
+
+
+def liggghts_dt(scene, E, fraction):
+    """The largest dt <= T_R/fraction that divides the output interval."""
+    tR = liggghtsCase.rayleigh_time(E, POISSON, RHO, D / 2)
+    dtOut = scene["tEnd"] / scene["nOut"]
+    perOut = int(math.ceil(dtOut / (tR / fraction) - 1e-9))
+    return dtOut / perOut, perOut, tR
+
+
+def run_liggghts(scene, work, E, fraction, ref):
+    dt, perOut, tR = liggghts_dt(scene, E, fraction)
+    path = os.path.join(work, scene["name"], "liggghts_E%g_TR%g" % (E, fraction))
+    os.makedirs(path, exist_ok=True)
+    liggghtsCase.write_data(os.path.join(path, "data.scene"), scene["parcels"], scene["size"],
+                            title="scene %s" % scene["name"])
+    liggghtsCase.write_input(os.path.join(path, "in.scene"), E, POISSON, scene["e"], scene["mu"],
+                             scene["wallE"], scene["wallMu"], g_effective(scene), dt,
+                             perOut * scene["nOut"], perOut, scene["size"])
+    t0 = time.time()
+    cpu, loop, _ = liggghtsCase.run(path)
+    wall = time.time() - t0
+    dump = liggghtsCase.read_dump(path, dt)
+    times = np.array(sorted(dump))
+    X = np.array([dump[t]["x"] for t in times])
+    U = np.array([dump[t]["U"] for t in times])
+    res = norms(scene, times, X, U, None, None, ref)
+    n = len(scene["parcels"])
+    res.update(family="liggghts", label="LIGGGHTS E=%g dt=T_R/%g" % (E, fraction), dt=dt, E=E,
+               crs=None, fraction=fraction, rayleighTime=tR, runTime=cpu, loopTime=loop,
+               clockTime=wall, subCycles=1, particleSteps=n * perOut * scene["nOut"],
+               costPerParticleStep=cpu / (n * perOut * scene["nOut"]))
+    print("    %-34s dt %-9.3g cpu %7.2f s (loop %.2f)  errT %.3e  errX %.3e" % (
+        res["label"], dt, cpu, loop, res["errT"], res["errX"]))
+    sys.stdout.flush()
+    return res
+
+
+def liggghts_restitution(work):
+    """The e LIGGGHTS' Hertz-Mindlin gives for e = 0.9 (pair and wall) and
+    e_wall = 1, at every E of the study (head-on, 1 m/s closing speed)."""
+    rows = []
+    for E in LIGGGHTS_E:
+        for wallE in (0.9, 1.0):
+            ePair, eWall, tc, tR = liggghtsCase.head_on_restitution(
+                os.path.join(work, "liggghtsRestitution", "E%g_wallE%g" % (E, wallE)),
+                E, POISSON, 0.9, wallE, D, RHO)
+            rows.append({"E": E, "e": 0.9, "wallE": wallE, "ePair": ePair, "eWall": eWall,
+                         "contactTime": tc, "rayleighTime": tR})
+            print("    E %-6g e 0.9 -> e_pair %.4f; e_wall %g -> %.4f (T_R %.3g s, Hertz contact %.3g s)" % (
+                E, ePair, wallE, eWall, tR, tc))
+    return rows
 
 
 # -- calibration of alpha against e (head-on pair, wall impact) -----------------
@@ -372,10 +513,31 @@ def haff_fit(times, T):
 PRIMARY = {"cooling": ("errT", "relative L2 error of T(t)"),
            "gravity": ("errX", "RMS end-position error / d"),
            "falling": ("errCount", "relative collision-count error")}
-STYLE = {"ordered": ("C0", "o", "trajectory (ordered)"),
-         "single": ("C1", "s", "trajectory single pass")}
+STYLE = {"ordered": ("C0", "o", "trajectory (ordered), OpenFOAM solver"),
+         "single": ("C1", "s", "trajectory single pass"),
+         "core": ("C9", "X", "trajectory core alone (coreScene)")}
 PAIR_MARKERS = {4: "^", 12: "v", 24: "D"}
 PAIR_COLOURS = {1e6: "C2", 1e7: "C3", 1e8: "C4"}
+LIGGGHTS_COLOURS = {1e7: "C5", 1e8: "C6", 1e9: "C7"}
+
+
+def group_of(r):
+    """Plot group of a run: its family, with E (and crs) for the DEMs."""
+    if r["family"] == "pair":
+        return ("pair", r["E"], r["crs"])
+    if r["family"] == "liggghts":
+        return ("liggghts", r["E"], 0)
+    return r["family"]
+
+
+def group_style(g):
+    if isinstance(g, tuple) and g[0] == "pair":
+        return PAIR_COLOURS.get(g[1], "k"), PAIR_MARKERS.get(g[2], "x"), "-", \
+            "pairCollision E=%g crs=%d" % (g[1], g[2])
+    if isinstance(g, tuple):
+        return LIGGGHTS_COLOURS.get(g[1], "k"), "*", "--", "LIGGGHTS Hertz-Mindlin E=%g" % g[1]
+    c, mk, lab = STYLE[g]
+    return c, mk, ("-." if g == "core" else "-"), lab
 
 
 def plot_scene(name, runs, ref, path):
@@ -387,24 +549,19 @@ def plot_scene(name, runs, ref, path):
         for r in runs:
             if key not in r:
                 continue
-            g = r["family"] if r["family"] != "pair" else ("pair", r["E"], r["crs"])
-            groups.setdefault(g, []).append(r)
+            groups.setdefault(group_of(r), []).append(r)
         for g, rs in sorted(groups.items(), key=lambda kv: str(kv[0])):
             rs = sorted(rs, key=lambda r: r["dt"])
             x = [r["runTime"] for r in rs]
             y = [max(r[key], FLOOR) for r in rs]
-            if isinstance(g, tuple):
-                c, mk, lab = PAIR_COLOURS.get(g[1], "k"), PAIR_MARKERS.get(g[2], "x"), \
-                    "pairCollision E=%g crs=%d" % (g[1], g[2])
-            else:
-                c, mk, lab = STYLE[g]
-            ax.loglog(x, y, "-" + mk, color=c, label=lab)
+            c, mk, ls, lab = group_style(g)
+            ax.loglog(x, y, ls + mk, color=c, label=lab)
             for r, xi, yi in zip(rs, x, y):
-                ax.annotate("%.2g" % r["dt"], (xi, yi), fontsize=6, alpha=0.7,
-                            textcoords="offset points", xytext=(3, 3))
-        ax.set_xlabel("solver run time (ExecutionTime, CPU s)")
+                ax.annotate("T_R/%g" % r["fraction"] if r["family"] == "liggghts" else "%.2g" % r["dt"],
+                            (xi, yi), fontsize=6, alpha=0.7, textcoords="offset points", xytext=(3, 3))
+        ax.set_xlabel("run time (CPU s: solver ExecutionTime; coreScene, liggghts process)")
         ax.set_ylabel(title)
-        ax.set_title("%s: %s (labels: dt [s])" % (name, title), fontsize=9)
+        ax.set_title("%s: %s (labels: dt [s] or LIGGGHTS dt)" % (name, title), fontsize=9)
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=7)
     fig.tight_layout()
@@ -444,12 +601,15 @@ def plot_divergence(name, runs, path):
     """RMS position error / d against time: how round-off and model errors
     grow in a chaotic many-body system."""
     fig, ax = plt.subplots(figsize=(6.4, 4.8))
-    for r in sorted(runs, key=lambda r: (r["family"], r["E"], r["crs"] or 0, r["dt"])):
+    for r in sorted(runs, key=sort_key):
         if r["family"] == "pair" and r["dt"] != max(x["dt"] for x in runs if x["family"] == "pair"):
             continue
-        c = STYLE[r["family"]][0] if r["family"] in STYLE else PAIR_COLOURS.get(r["E"], "k")
-        ls = "-" if r["family"] == "ordered" else ("--" if r["family"] == "single" else ":")
-        ax.semilogy(r["times"][1:], np.maximum(r["errXhist"][1:], FLOOR), ls, color=c, marker=".",
+        if r["family"] == "liggghts" and r["dt"] != min(x["dt"] for x in runs
+                                                         if x["family"] == "liggghts" and x["E"] == r["E"]):
+            continue
+        c = group_style(group_of(r))[0]
+        ls = {"ordered": "-", "single": "--", "core": "-.", "liggghts": (0, (5, 1, 1, 1))}.get(r["family"], ":")
+        ax.semilogy(r["times"][1:], np.maximum(r["errXhist"][1:], FLOOR), linestyle=ls, color=c, marker=".",
                     label="%s, dt %.2g" % (r["label"], r["dt"]), alpha=0.8)
     ax.set_xlabel("t [s]")
     ax.set_ylabel("RMS position error / d")
@@ -472,13 +632,19 @@ def front(runs, key):
     return out
 
 
-def compare(runs, key):
-    """For every pairCollision run: speed-up of the cheapest trajectory
-    (ordered) run at least as accurate, and accuracy gain of the most
-    accurate trajectory run at most as expensive."""
-    traj = [r for r in runs if r["family"] == "ordered" and key in r]
+def sort_key(r):
+    order = {"ordered": 0, "core": 1, "single": 2, "pair": 3, "liggghts": 4}
+    return (order.get(r["family"], 9), r["E"] or 0, r["crs"] or 0, -r["dt"])
+
+
+def compare(runs, key, ours="ordered", rival="pair"):
+    """For every run of the rival family: speed-up of the cheapest run of
+    ours (trajectory ordered through the solver, or the core alone) at least
+    as accurate, and accuracy gain of the most accurate run of ours at most
+    as expensive."""
+    traj = [r for r in runs if r["family"] == ours and key in r]
     out = []
-    for p in (r for r in runs if r["family"] == "pair" and key in r):
+    for p in (r for r in runs if r["family"] == rival and key in r):
         eq = [t for t in traj if max(t[key], FLOOR) <= max(p[key], FLOOR)]
         speed = p["runTime"] / min(t["runTime"] for t in eq) if eq else None
         cheaper = [t for t in traj if t["runTime"] <= p["runTime"]]
@@ -491,11 +657,61 @@ def fmt(x, spec="%.3g"):
     return "-" if x is None else spec % x
 
 
-def write_report(results, calib, total, large):
+FAMILY_NAMES = {"ordered": "trajectory (solver)", "core": "trajectory core alone",
+                "single": "trajectory single pass", "pair": "pairCollision", "liggghts": "LIGGGHTS"}
+
+
+def range_of(values, spec="%.2e"):
+    return "-" if not values else (spec % min(values)) + ".." + (spec % max(values))
+
+
+def comparison_lines(runs, key):
+    """Summary lines: every variant's error range, then each of ours
+    (solver, core) against each rival (pairCollision, LIGGGHTS)."""
+    fams = [f for f in ("ordered", "core", "single", "pair", "liggghts") if any(r["family"] == f for r in runs)]
+    out = ["errors: " + ", ".join("%s %s" % (FAMILY_NAMES[f], range_of(
+        [r[key] for r in runs if r["family"] == f and key in r])) for f in fams) + "."]
+    for ours in ("ordered", "core"):
+        for rival in ("pair", "liggghts"):
+            cmp_ = compare(runs, key, ours, rival)
+            if not cmp_ or not any(r["family"] == ours for r in runs):
+                continue
+            speeds = [x for _, x, _ in cmp_ if x is not None]
+            gains = [g for _, _, g in cmp_ if g is not None]
+            head = "%s against %s" % (FAMILY_NAMES[ours], FAMILY_NAMES[rival])
+            if speeds:
+                out.append("  - %s, at equal error (cheapest run at least as accurate as each %s run): "
+                           "%.3gx..%.3gx faster (median %.3gx) over %d runs" % (
+                               head, FAMILY_NAMES[rival], min(speeds), max(speeds), float(np.median(speeds)),
+                               len(speeds))
+                           + ("" if len(speeds) == len(cmp_) else
+                              "; %d %s runs more accurate than every run of ours" % (
+                                  len(cmp_) - len(speeds), FAMILY_NAMES[rival])))
+            else:
+                out.append("  - %s, at equal error: every %s run is more accurate than every run of ours"
+                           % (head, FAMILY_NAMES[rival]))
+            if gains:
+                out.append("  - %s, at equal run time (most accurate run not slower than each %s run): "
+                           "%.3gx..%.3gx smaller error (median %.3gx) over %d runs" % (
+                               head, FAMILY_NAMES[rival], min(gains), max(gains), float(np.median(gains)),
+                               len(gains))
+                           + ("" if len(gains) == len(cmp_) else
+                              "; %d %s runs faster than every run of ours" % (
+                                  len(cmp_) - len(gains), FAMILY_NAMES[rival])))
+            else:
+                out.append("  - %s, at equal run time: every %s run is faster than every run of ours"
+                           % (head, FAMILY_NAMES[rival]))
+    return out
+
+
+def write_report(results, calib, total, large, lrest=None):
     os.makedirs(DOC, exist_ok=True)
     lines = ["# Error against run time: table", "",
              "Generated by `applications/studies/errorVsRuntime.py%s` in %.0f s (all runs, wall "
-             "clock). Run time: the solver's ExecutionTime (CPU s). Errors against the exact "
+             "clock). Run time: CPU s of the process doing the work (the solver's ExecutionTime; "
+             "coreScene's and the liggghts process's CPU time, start-up and output included; LIGGGHTS' "
+             "own Loop time in its own column). Cost: run time per particle-step (spheres x steps; "
+             "pairCollision's steps are its sub-cycles). Errors against the exact "
              "event-driven reference `hardSphereReference`; %g means zero to double precision." % (
                  " --large" if large else "", total, FLOOR), ""]
     summ = ["# Error against run time: summary", ""]
@@ -508,6 +724,15 @@ def write_report(results, calib, total, large):
     summ += ["| %g | %.4f | %.4f |" % tuple(row) for row in calib["table"]]
     summ += ["", "alpha used: pairs %.4f, walls %.4f (for e = 0.9); walls with e = 1: alpha 0." % (
         calib["alphaPair"], calib["alphaWall"]), ""]
+    if lrest:
+        summ += ["LIGGGHTS restitution check (Hertz-Mindlin as the study sets it up; head-on pair at 1 m/s "
+                 "closing speed, normal wall impact at 0.5 m/s, dt = T_R/20, input files in "
+                 "`liggghts/restitution/`):", "",
+                 "| E [Pa] | Rayleigh time T_R [s] | Hertz contact time at 1 m/s [s] | e set (pair) | e measured (pair) | e set (wall) | e measured (wall) |",
+                 "|---|---|---|---|---|---|---|"]
+        summ += ["| %g | %.3g | %.3g | %g | %.4f | %g | %.4f |" % (
+            r["E"], r["rayleighTime"], r["contactTime"], r["e"], r["ePair"], r["wallE"], r["eWall"]) for r in lrest]
+        summ.append("")
     for name, sc in results.items():
         ref = sc["reference"]
         key, title = PRIMARY[name]
@@ -518,11 +743,13 @@ def write_report(results, calib, total, large):
             h = sc["haff"]
             lines += ["Haff's law: tau predicted %.4g s, fitted to the reference %.4g s (ratio %.3f)." % (
                 h["tau"], h["tauRef"], h["tauRef"] / h["tau"]), ""]
-        lines += ["| variant | dt [s] | sub-cycles | run time [s] | err T(t) | err x_end / d | err x(t1) / d | err count | pair | wall |",
-                  "|---|---|---|---|---|---|---|---|---|---|"]
-        for r in sorted(sc["runs"], key=lambda r: (r["family"], r["E"], r["crs"] or 0, -r["dt"])):
-            lines.append("| %s | %.3g | %d | %.2f | %.3e | %.3e | %.3e | %s | %s | %s |" % (
-                r["label"], r["dt"], r["subCycles"], r["runTime"], r["errT"], r["errX"], r["errX1"],
+        lines += ["| variant | dt [s] | sub-cycles | run time [s] | LIGGGHTS loop time [s] | particle-steps | "
+                  "us / particle-step | err T(t) | err x_end / d | err x(t1) / d | err count | pair | wall |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+        for r in sorted(sc["runs"], key=sort_key):
+            lines.append("| %s | %.3g | %d | %.2f | %s | %.3g | %.3g | %.3e | %.3e | %.3e | %s | %s | %s |" % (
+                r["label"], r["dt"], r["subCycles"], r["runTime"], fmt(r.get("loopTime"), "%.2f"),
+                r["particleSteps"], 1e6 * r["costPerParticleStep"], r["errT"], r["errX"], r["errX1"],
                 fmt(r.get("errCount"), "%.3e"), r.get("pair", "-"), r.get("wall", "-")))
         lines.append("")
         keys = [(key, title)] + ([("errX", "end positions")] if name == "falling" else []) \
@@ -531,37 +758,54 @@ def write_report(results, calib, total, large):
         if name == "cooling":
             h = sc["haff"]
             tr = [r for r in sc["runs"] if r["family"] == "ordered"]
+            lg = [r for r in sc["runs"] if r["family"] == "liggghts"]
             summ += ["- Haff's law: tau predicted %.4g s, fitted to the exact reference %.4g s "
-                     "(ratio %.3f); trajectory runs: fitted tau %s s." % (
+                     "(ratio %.3f); trajectory runs: fitted tau %s s%s." % (
                          h["tau"], h["tauRef"], h["tauRef"] / h["tau"],
-                         ", ".join("%.4g (dt %.2g)" % (haff_fit(r["times"], r["T"]), r["dt"]) for r in tr))]
+                         ", ".join("%.4g (dt %.2g)" % (haff_fit(r["times"], r["T"]), r["dt"]) for r in tr),
+                         "; LIGGGHTS runs: %s s" % ", ".join("%.4g (E %g, T_R/%g)" % (
+                             haff_fit(r["times"], r["T"]), r["E"], r["fraction"]) for r in lg) if lg else "")]
+        costs = []
+        for f in ("ordered", "core", "single", "pair", "liggghts"):
+            c = [1e6 * r["costPerParticleStep"] for r in sc["runs"] if r["family"] == f]
+            if c:
+                costs.append("%s %s" % (FAMILY_NAMES[f], range_of(c, "%.3g")))
+        summ.append("- cost per particle-step [us]: " + ", ".join(costs) + ".")
         for k, t in keys:
-            cmp_ = compare(sc["runs"], k)
-            speeds = [s for _, s, _ in cmp_ if s is not None]
-            gains = [g for _, _, g in cmp_ if g is not None]
-            trj = [r[k] for r in sc["runs"] if r["family"] == "ordered" and k in r]
-            sgl = [r[k] for r in sc["runs"] if r["family"] == "single" and k in r]
-            prs = [r[k] for r in sc["runs"] if r["family"] == "pair" and k in r]
-            summ.append("- %s: trajectory ordered %s..%s, single pass %s..%s, pairCollision %s..%s." % (
-                t, fmt(min(trj) if trj else None, "%.2e"), fmt(max(trj) if trj else None, "%.2e"),
-                fmt(min(sgl) if sgl else None, "%.2e"), fmt(max(sgl) if sgl else None, "%.2e"),
-                fmt(min(prs) if prs else None, "%.2e"), fmt(max(prs) if prs else None, "%.2e")))
-            if speeds:
-                summ.append("  - at equal error (cheapest trajectory run at least as accurate as each "
-                            "pairCollision run): %.3gx..%.3gx faster (median %.3gx) over %d pairCollision runs" % (
-                                min(speeds), max(speeds), float(np.median(speeds)), len(speeds))
-                            + ("" if len(speeds) == len(cmp_) else
-                               "; %d pairCollision runs more accurate than every trajectory run" % (len(cmp_) - len(speeds))))
-            if gains:
-                summ.append("  - at equal run time (most accurate trajectory run not slower than each "
-                            "pairCollision run): %.3gx..%.3gx smaller error (median %.3gx) over %d runs" % (
-                                min(gains), max(gains), float(np.median(gains)), len(gains))
-                            + ("" if len(gains) == len(cmp_) else
-                               "; %d pairCollision runs faster than every trajectory run" % (len(cmp_) - len(gains))))
+            cl = comparison_lines(sc["runs"], k)
+            summ.append("- %s: %s" % (t, cl[0]))
+            summ += cl[1:]
         summ.append("")
     with open(os.path.join(DOC, "table.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     return summ
+
+
+def copy_liggghts_inputs(work, results):
+    """One LIGGGHTS input set per scene (the stiffest E, smallest dt) and the
+    restitution checks, into doc/errorVsRuntime/liggghts/ (the data files of
+    the scenes are kept: they are the scenes' initial states)."""
+    import shutil
+    out = os.path.join(DOC, "liggghts")
+    if os.path.isdir(out):
+        shutil.rmtree(out)
+    for name, sc in results.items():
+        lg = [r for r in sc["runs"] if r["family"] == "liggghts"]
+        if not lg:
+            continue
+        r = max(lg, key=lambda r: (r["E"], r["fraction"]))
+        src = os.path.join(work, name, "liggghts_E%g_TR%g" % (r["E"], r["fraction"]))
+        dst = os.path.join(out, name)
+        os.makedirs(dst)
+        for f in ("in.scene", "data.scene"):
+            shutil.copy(os.path.join(src, f), dst)
+    src = os.path.join(work, "liggghtsRestitution")
+    if os.path.isdir(src):
+        for d in sorted(os.listdir(src)):
+            dst = os.path.join(out, "restitution", d)
+            os.makedirs(dst)
+            for f in ("in.scene", "data.scene"):
+                shutil.copy(os.path.join(src, d, f), dst)
 
 
 def main():
@@ -570,9 +814,17 @@ def main():
     ap.add_argument("--work", default=os.path.join(ROOT, "build", "cases", "errorVsRuntime"))
     ap.add_argument("--scenes", nargs="+", default=list(SCENES), choices=list(SCENES))
     ap.add_argument("--replot", action="store_true", help="only redo plots/tables from results.json")
+    ap.add_argument("--no-liggghts", action="store_true", help="skip the LIGGGHTS runs")
+    ap.add_argument("--liggghts-fractions", nargs="+", type=float, default=list(LIGGGHTS_FRACTIONS),
+                    metavar="F", help="LIGGGHTS time steps dt = T_R/F (default %s)" % " ".join(
+                        "%g" % f for f in LIGGGHTS_FRACTIONS))
     args = ap.parse_args()
-    if not os.path.exists(REFERENCE):
-        sys.exit("build the reference first (./Allwmake): %s missing" % REFERENCE)
+    for f in args.liggghts_fractions:
+        if not f >= 1:
+            ap.error("--liggghts-fractions: %g is not allowed (dt = T_R/F needs F >= 1)" % f)
+    for exe in (REFERENCE, CORE):
+        if not os.path.exists(exe):
+            sys.exit("build it first (./Allwmake): %s missing" % exe)
     os.makedirs(DOC, exist_ok=True)
     resultsPath = os.path.join(DOC, "results.json")
     t0 = time.time()
@@ -580,11 +832,18 @@ def main():
         with open(resultsPath) as f:
             saved = json.load(f)
         calib, results, total, large = saved["calibration"], saved["scenes"], saved["total"], saved["large"]
+        lrest = saved.get("liggghtsRestitution")
         refs = {}
         for name in results:
             ref = results[name]["reference"]
             refs[name] = {"times": np.array(ref["times"]), "T": np.array(ref["T"])}
     else:
+        useLiggghts = not args.no_liggghts
+        lrest = None
+        if useLiggghts:
+            ensure_liggghts()
+            print("LIGGGHTS restitution check (Hertz-Mindlin, head-on pair and wall impact)")
+            lrest = liggghts_restitution(args.work)
         print("calibration of pairCollision alpha against e")
         calib, alpha_for = calibrate(args.work)
         calib["alphaPair"] = alpha_for(1, 0.9)
@@ -600,10 +859,15 @@ def main():
             for dt in scene["trajDt"]:
                 for fam in ("ordered", "single"):
                     runs.append(run_variant(scene, args.work, fam, dt, ref))
+                runs.append(run_core(scene, args.work, dt, ref))
             for E, crs, dts in scene["pairVariants"]:
                 for dt in dts:
                     runs.append(run_variant(scene, args.work, "pair", dt, ref, E=E, crs=crs,
                                             alphas={"pair": calib["alphaPair"], "wall": calib["alphaWall"]}))
+            if useLiggghts and scene["liggghts"]:
+                for E in LIGGGHTS_E:
+                    for frac in args.liggghts_fractions:
+                        runs.append(run_liggghts(scene, args.work, E, frac, ref))
             desc = "%d spheres d = %g m, box %s m, e = %g, mu = %g, walls e = %g, mu = %g, g = %s, t = 0..%g s" % (
                 len(scene["parcels"]), D, "x".join("%.4g" % c for c in scene["size"]), scene["e"], scene["mu"],
                 scene["wallE"], scene["wallMu"], scene["g"], scene["tEnd"])
@@ -618,7 +882,9 @@ def main():
         total = time.time() - t0
         large = args.large
         with open(resultsPath, "w") as f:
-            json.dump({"calibration": calib, "scenes": results, "total": total, "large": large}, f, indent=1)
+            json.dump({"calibration": calib, "scenes": results, "total": total, "large": large,
+                       "liggghtsRestitution": lrest}, f, indent=1)
+        copy_liggghts_inputs(args.work, results)
     for name, sc in results.items():
         plot_scene(name, sc["runs"], refs[name], os.path.join(DOC, name + ".png"))
         plot_divergence(name, sc["runs"], os.path.join(DOC, name + "_divergence.png"))
@@ -626,7 +892,7 @@ def main():
             h = sc["haff"]
             fake = {"parcels": [None] * sc.get("nParcels", 0), "haff": h, "e": 0.9}
             plot_haff(fake, sc["runs"], refs[name], os.path.join(DOC, "haff.png"))
-    summ = write_report(results, calib, total, large)
+    summ = write_report(results, calib, total, large, lrest)
     conclusions = os.path.join(DOC, "conclusions.md")
     if os.path.exists(conclusions):
         with open(conclusions) as f:
