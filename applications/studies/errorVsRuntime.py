@@ -704,6 +704,36 @@ def comparison_lines(runs, key):
     return out
 
 
+def headline_table(results):
+    """One row per scene, norm and (ours, rival): at equal error, how much
+    faster; at equal run time, how much more accurate (ranges, medians)."""
+    out = ["| scene | norm | ours | against | at equal error, faster by | at equal run time, error smaller by |",
+           "|---|---|---|---|---|---|"]
+
+    def rng(v):
+        if not v:
+            return "-"
+        return "%.3gx..%.3gx (median %.3gx)" % (min(v), max(v), float(np.median(v)))
+    for name, sc in results.items():
+        ref = sc["reference"]
+        keys = [PRIMARY[name]] + [("errX1", "positions at t1 = %.3g s" % ref["times"][1])]
+        for key, title in keys:
+            for ours in ("ordered", "core"):
+                for rival in ("pair", "liggghts"):
+                    cmp_ = compare(sc["runs"], key, ours, rival)
+                    if not cmp_:
+                        continue
+                    speeds = [x for _, x, _ in cmp_ if x is not None]
+                    gains = [g for _, _, g in cmp_ if g is not None]
+                    note = lambda v, what: "" if len(v) == len(cmp_) else " (%d of %d runs; the others %s)" % (
+                        len(v), len(cmp_), what)
+                    out.append("| %s | %s | %s | %s | %s%s | %s%s |" % (
+                        name, title, FAMILY_NAMES[ours], FAMILY_NAMES[rival],
+                        rng(speeds), note(speeds, "more accurate than all of ours"),
+                        rng(gains), note(gains, "faster than all of ours")))
+    return out
+
+
 def write_report(results, calib, total, large, lrest=None):
     os.makedirs(DOC, exist_ok=True)
     lines = ["# Error against run time: table", "",
@@ -718,6 +748,9 @@ def write_report(results, calib, total, large, lrest=None):
     summ += ["Regenerate: `source etc/bashrc && /usr/bin/python3 applications/studies/errorVsRuntime.py`"
              " (`--large` for the larger form). Plots: `cooling.png`, `haff.png`, `gravity.png`,"
              " `falling.png`; all numbers: [table.md](table.md).", ""]
+    summ += ["Headline (generated): comparisons of the trajectory model, through the OpenFOAM solver and"
+             " as its physics core alone, with pairCollision and LIGGGHTS, run by run (see the scenes below"
+             " for how they are made).", ""] + headline_table(results) + [""]
     summ += ["pairCollision restitution calibration (head-on pair at 1 m/s, wall impact at 0.5 m/s,"
              " E = %g, crs = %d):" % (calib["E"], calib["crs"]), "",
              "| alpha | e pair | e wall |", "|---|---|---|"]
@@ -782,9 +815,11 @@ def write_report(results, calib, total, large, lrest=None):
 
 
 def copy_liggghts_inputs(work, results):
-    """One LIGGGHTS input set per scene (the stiffest E, smallest dt) and the
-    restitution checks, into doc/errorVsRuntime/liggghts/ (the data files of
-    the scenes are kept: they are the scenes' initial states)."""
+    """The input script of one LIGGGHTS run per scene (the stiffest E,
+    smallest dt; the others differ in E, timestep, thermo/dump interval and
+    run) and the restitution checks (input and data), into
+    doc/errorVsRuntime/liggghts/. The scenes' data files (their initial
+    states, ~100 kB) stay in the work folder."""
     import shutil
     out = os.path.join(DOC, "liggghts")
     if os.path.isdir(out):
@@ -797,8 +832,7 @@ def copy_liggghts_inputs(work, results):
         src = os.path.join(work, name, "liggghts_E%g_TR%g" % (r["E"], r["fraction"]))
         dst = os.path.join(out, name)
         os.makedirs(dst)
-        for f in ("in.scene", "data.scene"):
-            shutil.copy(os.path.join(src, f), dst)
+        shutil.copy(os.path.join(src, "in.scene"), dst)
     src = os.path.join(work, "liggghtsRestitution")
     if os.path.isdir(src):
         for d in sorted(os.listdir(src)):
