@@ -637,17 +637,19 @@ def sort_key(r):
     return (order.get(r["family"], 9), r["E"] or 0, r["crs"] or 0, -r["dt"])
 
 
-def compare(runs, key, ours="ordered", rival="pair"):
+def compare(runs, key, ours="ordered", rival="pair", rivalTime="runTime"):
     """For every run of the rival family: speed-up of the cheapest run of
     ours (trajectory ordered through the solver, or the core alone) at least
     as accurate, and accuracy gain of the most accurate run of ours at most
-    as expensive."""
+    as expensive. rivalTime: the rival's time to compare with (runTime, or
+    LIGGGHTS' loopTime); ours is always its runTime."""
     traj = [r for r in runs if r["family"] == ours and key in r]
     out = []
     for p in (r for r in runs if r["family"] == rival and key in r):
+        pTime = p[rivalTime]
         eq = [t for t in traj if max(t[key], FLOOR) <= max(p[key], FLOOR)]
-        speed = p["runTime"] / min(t["runTime"] for t in eq) if eq else None
-        cheaper = [t for t in traj if t["runTime"] <= p["runTime"]]
+        speed = pTime / min(t["runTime"] for t in eq) if eq else None
+        cheaper = [t for t in traj if t["runTime"] <= pTime]
         gain = max(p[key], FLOOR) / max(min(t[key] for t in cheaper), FLOOR) if cheaper else None
         out.append((p, speed, gain))
     return out
@@ -719,8 +721,8 @@ def headline_table(results):
         keys = [PRIMARY[name]] + [("errX1", "positions at t1 = %.3g s" % ref["times"][1])]
         for key, title in keys:
             for ours in ("ordered", "core"):
-                for rival in ("pair", "liggghts"):
-                    cmp_ = compare(sc["runs"], key, ours, rival)
+                for rival, rivalTime in (("pair", "runTime"), ("liggghts", "runTime"), ("liggghts", "loopTime")):
+                    cmp_ = compare(sc["runs"], key, ours, rival, rivalTime)
                     if not cmp_:
                         continue
                     speeds = [x for _, x, _ in cmp_ if x is not None]
@@ -728,7 +730,8 @@ def headline_table(results):
                     note = lambda v, what: "" if len(v) == len(cmp_) else " (%d of %d runs; the others %s)" % (
                         len(v), len(cmp_), what)
                     out.append("| %s | %s | %s | %s | %s%s | %s%s |" % (
-                        name, title, FAMILY_NAMES[ours], FAMILY_NAMES[rival],
+                        name, title, FAMILY_NAMES[ours], FAMILY_NAMES[rival]
+                        + (" (its Loop time)" if rivalTime == "loopTime" else " (process CPU)" if rival == "liggghts" else ""),
                         rng(speeds), note(speeds, "more accurate than all of ours"),
                         rng(gains), note(gains, "faster than all of ours")))
     return out
