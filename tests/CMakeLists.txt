@@ -15,6 +15,13 @@ add_executable(hardSphereTests
 target_link_libraries(hardSphereTests PRIVATE hardSphere GTest::gtest_main Threads::Threads)
 gtest_discover_tests(hardSphereTests PROPERTIES LABELS "unit")
 
+# The physics core alone on a scene (applications/coreScene) against the
+# exact reference and free fall: milliseconds, no OpenFOAM.
+add_test(NAME coreScene.Exact
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/applications/test_coreScene.py
+        $<TARGET_FILE:coreScene> $<TARGET_FILE:hardSphereReference>)
+set_tests_properties(coreScene.Exact PROPERTIES LABELS "unit")
+
 # Tests through the real solver: each runs OpenFOAM cases (seconds each) and
 # needs the environment of etc/bashrc (Alltest provides it) and the plugin
 # built by Allwmake.
