@@ -60,7 +60,7 @@ summary.md and results.json.
 
     /usr/bin/python3 applications/studies/errorVsRuntime.py [--large]
         [--work DIR] [--replot] [--scenes cooling gravity falling]
-        [--no-liggghts] [--liggghts-fractions 5 10 20 ...]
+        [--no-liggghts] [--liggghts-fractions 5 10 20 ...] [--out DIR]
 
 Needs `source etc/bashrc` and ./Allwmake (plugin, trajectoryParcels,
 build/applications/reference/hardSphereReference,
@@ -846,16 +846,20 @@ def copy_liggghts_inputs(work, results):
 
 
 def main():
+    global DOC
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--large", action="store_true", help="larger scenes, more variants")
     ap.add_argument("--work", default=os.path.join(ROOT, "build", "cases", "errorVsRuntime"))
     ap.add_argument("--scenes", nargs="+", default=list(SCENES), choices=list(SCENES))
     ap.add_argument("--replot", action="store_true", help="only redo plots/tables from results.json")
     ap.add_argument("--no-liggghts", action="store_true", help="skip the LIGGGHTS runs")
+    ap.add_argument("--out", default=DOC, help="folder of the plots, tables and results.json "
+                    "(default doc/errorVsRuntime)")
     ap.add_argument("--liggghts-fractions", nargs="+", type=float, default=list(LIGGGHTS_FRACTIONS),
                     metavar="F", help="LIGGGHTS time steps dt = T_R/F (default %s)" % " ".join(
                         "%g" % f for f in LIGGGHTS_FRACTIONS))
     args = ap.parse_args()
+    DOC = os.path.abspath(args.out)
     for f in args.liggghts_fractions:
         if not f >= 1:
             ap.error("--liggghts-fractions: %g is not allowed (dt = T_R/F needs F >= 1)" % f)
