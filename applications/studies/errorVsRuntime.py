@@ -783,8 +783,8 @@ def write_report(results, calib, total, large, lrest=None):
                   "us / particle-step | err T(t) | err x_end / d | err x(t1) / d | err count | pair | wall |",
                   "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for r in sorted(sc["runs"], key=sort_key):
-            lines.append("| %s | %.3g | %d | %.2f | %s | %.3g | %.3g | %.3e | %.3e | %.3e | %s | %s | %s |" % (
-                r["label"], r["dt"], r["subCycles"], r["runTime"], fmt(r.get("loopTime"), "%.2f"),
+            lines.append("| %s | %.3g | %d | %.3g | %s | %.3g | %.3g | %.3e | %.3e | %.3e | %s | %s | %s |" % (
+                r["label"], r["dt"], r["subCycles"], r["runTime"], fmt(r.get("loopTime"), "%.3g"),
                 r["particleSteps"], 1e6 * r["costPerParticleStep"], r["errT"], r["errX"], r["errX1"],
                 fmt(r.get("errCount"), "%.3e"), r.get("pair", "-"), r.get("wall", "-")))
         lines.append("")
