@@ -80,7 +80,31 @@ class BadInput(unittest.TestCase):
 
     def test_badMaxEvents(self):
         self.expectFatal("maxEvents", {"e": 0.9, "mu": 0.3, "maxEventsPerParcel": 0},
-                         ["maxEventsPerParcel = 0", ">= 1"])
+                         ["maxEventsPerParcel = 0", "must lie in [1, 2147483647]"])
+
+    def test_infiniteContactDuration(self):
+        """Infinity, made by #eval with OpenFOAM's FPE trap off (a literal
+        1e999 is refused by OpenFOAM's own reader)."""
+        old = os.environ.get("FOAM_SIGFPE")
+        os.environ["FOAM_SIGFPE"] = "false"
+        try:
+            self.expectFatal("contactDuration", {"e": 0.9, "mu": 0.3, "contactDuration": "#eval{ 1e300*1e300 }"},
+                             ["contactDuration = inf", "must be finite and >= 0"])
+        finally:
+            if old is None:
+                del os.environ["FOAM_SIGFPE"]
+            else:
+                os.environ["FOAM_SIGFPE"] = old
+
+    def test_erosionCoefficients(self):
+        """Erosion coefficients <= 0 would divide by zero (Finnie's p psi K)
+        or give inf/NaN fields: each is checked by name."""
+        for model, coeffs, key in (("finnie", "finnieCoeffs", "p"), ("finnie", "finnieCoeffs", "K"),
+                                   ("oka", "okaCoeffs", "dRef"), ("ecrc", "ecrcCoeffs", "BH")):
+            self.expectFatal("erosion_" + key, {
+                "e": 0.9, "mu": 0.3, "walls": {"walls": {"e": 0.8, "mu": 0.2}},
+                "erosion": {"patches": ["walls"], "models": [model], coeffs: {key: 0}}},
+                ["%s = 0" % key, "erosion.%s" % coeffs, "must be finite and > 0"])
 
     def test_negativeRestingSpeed(self):
         self.expectFatal("restingSpeed", {"e": 0.9, "mu": 0.3, "restingSpeed": -1},

@@ -5,6 +5,7 @@
 
 #include "TrajectoryCollision.H"
 #include "wallPolyPatch.H"
+#include <limits>
 #include "symmetryPolyPatch.H"
 #include "symmetryPlanePolyPatch.H"
 #include "wordRes.H"
@@ -222,8 +223,20 @@ void Foam::TrajectoryCollision<CloudType>::readCoeffs()
     settings_.pairLaw = readLaw(dict, context);
     settings_.rotation = dict.lookupOrDefault<bool>("rotation", true);
     settings_.ordered = dict.lookupOrDefault<bool>("ordered", true);
-    settings_.maxEventsPerBody =
-        dict.lookupOrDefault<label>("maxEventsPerParcel", 1000);
+    {
+        // Read as a label, kept as an int by the core: checked before
+        // narrowing
+        const label maxEvents =
+            dict.lookupOrDefault<label>("maxEventsPerParcel", 1000);
+        if (maxEvents < 1 || maxEvents > std::numeric_limits<int>::max())
+        {
+            FatalIOErrorInFunction(dict)
+                << "maxEventsPerParcel = " << maxEvents << " in " << context
+                << " must lie in [1, " << std::numeric_limits<int>::max()
+                << "]" << exit(FatalIOError);
+        }
+        settings_.maxEventsPerBody = static_cast<int>(maxEvents);
+    }
     settings_.contactDuration =
         dict.lookupOrDefault<scalar>("contactDuration", 1e-7);
 
@@ -260,18 +273,12 @@ void Foam::TrajectoryCollision<CloudType>::readCoeffs()
             << " cell; 0 switches it off)" << exit(FatalIOError);
     }
 
-    if (settings_.maxEventsPerBody < 1)
-    {
-        FatalIOErrorInFunction(dict)
-            << "maxEventsPerParcel = " << settings_.maxEventsPerBody
-            << " in " << context << " must be >= 1" << exit(FatalIOError);
-    }
-    if (!(settings_.contactDuration >= 0))
+    if (!(settings_.contactDuration >= 0) || !std::isfinite(settings_.contactDuration))
     {
         FatalIOErrorInFunction(dict)
             << "contactDuration = " << settings_.contactDuration
-            << " in " << context << " must be >= 0 (0 switches the TC rule"
-            << " off)" << exit(FatalIOError);
+            << " in " << context << " must be finite and >= 0 [s] (0"
+            << " switches the TC rule off)" << exit(FatalIOError);
     }
 
     // Walls: each entry (a patch name or regex) with its own law
@@ -572,10 +579,24 @@ void Foam::TrajectoryCollision<CloudType>::readErosion(const dictionary& dict)
         return c;
     };
 
+    // Every coefficient is a material constant, an exponent or a reference
+    // scale of its correlation: finite and > 0 (p psi K = 0 would divide by
+    // zero, values <= 0 give inf or NaN fields)
+    auto positive = [&](const dictionary& c, const word& name, const word& key, scalar& value)
+    {
+        value = c.getOrDefault<scalar>(key, value);
+        if (!(value > 0) || !std::isfinite(value))
+        {
+            FatalIOErrorInFunction(c)
+                << key << " = " << value << " in " << context << "." << name
+                << " must be finite and > 0" << exit(FatalIOError);
+        }
+    };
+
     const dictionary fc(coeffsOf("finnieCoeffs", wordList({"p", "psi", "K"})));
-    finnieCoeffs_.p = fc.getOrDefault<scalar>("p", finnieCoeffs_.p);
-    finnieCoeffs_.psi = fc.getOrDefault<scalar>("psi", finnieCoeffs_.psi);
-    finnieCoeffs_.K = fc.getOrDefault<scalar>("K", finnieCoeffs_.K);
+    positive(fc, "finnieCoeffs", "p", finnieCoeffs_.p);
+    positive(fc, "finnieCoeffs", "psi", finnieCoeffs_.psi);
+    positive(fc, "finnieCoeffs", "K", finnieCoeffs_.K);
 
     const dictionary oc
     (
@@ -585,20 +606,20 @@ void Foam::TrajectoryCollision<CloudType>::readErosion(const dictionary& dict)
             wordList({"E90", "Hv", "n1", "n2", "k2", "k3", "dRef", "URef"})
         )
     );
-    okaCoeffs_.E90 = oc.getOrDefault<scalar>("E90", okaCoeffs_.E90);
-    okaCoeffs_.Hv = oc.getOrDefault<scalar>("Hv", okaCoeffs_.Hv);
-    okaCoeffs_.n1 = oc.getOrDefault<scalar>("n1", okaCoeffs_.n1);
-    okaCoeffs_.n2 = oc.getOrDefault<scalar>("n2", okaCoeffs_.n2);
-    okaCoeffs_.k2 = oc.getOrDefault<scalar>("k2", okaCoeffs_.k2);
-    okaCoeffs_.k3 = oc.getOrDefault<scalar>("k3", okaCoeffs_.k3);
-    okaCoeffs_.dRef = oc.getOrDefault<scalar>("dRef", okaCoeffs_.dRef);
-    okaCoeffs_.URef = oc.getOrDefault<scalar>("URef", okaCoeffs_.URef);
+    positive(oc, "okaCoeffs", "E90", okaCoeffs_.E90);
+    positive(oc, "okaCoeffs", "Hv", okaCoeffs_.Hv);
+    positive(oc, "okaCoeffs", "n1", okaCoeffs_.n1);
+    positive(oc, "okaCoeffs", "n2", okaCoeffs_.n2);
+    positive(oc, "okaCoeffs", "k2", okaCoeffs_.k2);
+    positive(oc, "okaCoeffs", "k3", okaCoeffs_.k3);
+    positive(oc, "okaCoeffs", "dRef", okaCoeffs_.dRef);
+    positive(oc, "okaCoeffs", "URef", okaCoeffs_.URef);
 
     const dictionary ec(coeffsOf("ecrcCoeffs", wordList({"C", "n", "Fs", "BH"})));
-    ecrcCoeffs_.C = ec.getOrDefault<scalar>("C", ecrcCoeffs_.C);
-    ecrcCoeffs_.n = ec.getOrDefault<scalar>("n", ecrcCoeffs_.n);
-    ecrcCoeffs_.Fs = ec.getOrDefault<scalar>("Fs", ecrcCoeffs_.Fs);
-    ecrcCoeffs_.BH = ec.getOrDefault<scalar>("BH", ecrcCoeffs_.BH);
+    positive(ec, "ecrcCoeffs", "C", ecrcCoeffs_.C);
+    positive(ec, "ecrcCoeffs", "n", ecrcCoeffs_.n);
+    positive(ec, "ecrcCoeffs", "Fs", ecrcCoeffs_.Fs);
+    positive(ec, "ecrcCoeffs", "BH", ecrcCoeffs_.BH);
 
     impactsPtr_ = erosionField("Impacts", dimless);
     if (finnie_) finniePtr_ = erosionField("ErosionFinnie", dimVolume);
