@@ -37,6 +37,12 @@ foreach(class HeadOn ObliquePairs WallAngles Bouncing NewtonsCradle FastPair
     tc_solver_test(test_trajectory ${class})
 endforeach()
 
+# Parcels of several particles (nParticle != 1): coarse-grained cooling
+# against the exact run of the particles, momentum, walls and erosion
+foreach(class ParcelCooling ParcelMomentum ParcelWalls)
+    tc_solver_test(test_parcels ${class})
+endforeach()
+
 # Stiff and extreme cases (each prints RESULT lines for the README table)
 foreach(class RestingContact InelasticCollapse ExtremeParameters Overlaps
         TimeStepConvergence)

@@ -408,6 +408,21 @@ cloudFunctions {{}}
         return out
 
 
+def set_nParticle(case, values, time="0"):
+    """Write the parcels' nParticle (one value per parcel, in the order of the
+    scene, which trajectoryParcels -init keeps) to the written start time of
+    case (after prepare()). Values are written with 17 digits; any text
+    (e.g. 'nan') is written as it is."""
+    path = os.path.join(case.path, time, "lagrangian", "kinematicCloud", "nParticle")
+    with open(path) as f:
+        text = f.read()
+    start = text.index("}", text.index("FoamFile")) + 1
+    body = "%d(%s)" % (len(values), " ".join(
+        v if isinstance(v, str) else "%.17g" % v for v in values))
+    with open(path, "w") as f:
+        f.write(text[:start] + "\n\n" + body + "\n")
+
+
 def time_name(path, t):
     """The time directory of case path closest to time t."""
     best = None

@@ -47,10 +47,17 @@ struct Body
     Vector position = Vector::Zero();
     Vector velocity = Vector::Zero();
     Vector angularVelocity = Vector::Zero();
-    double radius = 0;
+    double radius = 0;   //!< radius against the other bodies
     double mass = 0;
     long long id = -1;   //!< identity across steps (>= 0), for the warm start
                          //   of resting contacts; -1: none
+
+    //- A parcel of particles (coarse graining): its radius at walls, the
+    //  particles' r (0: radius), and how many particles it carries (for
+    //  the pair restitution of coarse spheres, StepSettings::
+    //  scaleRestitution). A single sphere: 0 and 1.
+    double wallRadius = 0;
+    double particles = 1;
 };
 
 //- A body at the end of the step.
@@ -70,6 +77,12 @@ struct StepSettings
     std::vector<ContactLaw> wallLaws;   //!< indexed by WallFace::law
     bool rotation = true;
     bool ordered = true;
+
+    //- Lower the pair restitution of parcels of particles so that their
+    //  collisions dissipate, per unit mass, what those of their particles
+    //  would (see pairRestitution)
+    bool scaleRestitution = false;
+
     int maxEventsPerBody = 1000;
     double contactDuration = 0;         //!< TC rule time; 0 switches it off
 
@@ -97,6 +110,42 @@ struct WallImpact
     Vector velocity;          //!< impact velocity relative to the wall
     Vector normal;            //!< from the body's centre to the wall
 };
+
+//- The pair restitution of two parcels of particles (coarse spheres).
+//  A parcel k of n_k particles (radius r_k, mass m_k each) collides with the
+//  others as one sphere of radius R_k and mass M_k = n_k m_k. With the same
+//  velocity statistics for particles and parcels (a homogeneous gas), the
+//  collisions of the particles of parcels i with those of parcels j
+//  dissipate per unit volume in proportion to
+//      (1 - e^2) (r_i + r_j)^2 n_i n_j mu(m_i, m_j) N_i N_j,
+//  those of the two coarse spheres to
+//      (1 - e_ij^2) (R_i + R_j)^2 mu(M_i, M_j) N_i N_j
+//  (collision rate: cross-section and number densities N; energy lost per
+//  collision: reduced mass mu). Equal for every pair of kinds of parcel when
+//      1 - e_ij^2 = s_ij (1 - e^2),
+//      s_ij = (r_i + r_j)^2 n_i n_j mu(m_i, m_j) / ((R_i + R_j)^2 mu(M_i, M_j)),
+//  floored at e_ij = 0 (s_ij (1 - e^2) > 1: the coarse spheres cannot
+//  dissipate enough). Equal parcels of n particles of the equivalent volume
+//  (R = r n^(1/3)): s = n^(1/3), the rule of Haff's cooling rate (1 - e^2)/d
+//  at equal solid fraction. Two single particles: e itself (exactly).
+inline double pairRestitution
+(
+    double e,
+    double r1, double R1, double M1, double n1,     //!< r, R, M, n of parcel 1
+    double r2, double R2, double M2, double n2      //!< and of parcel 2
+)
+{
+    if (n1 == 1 && n2 == 1 && r1 == R1 && r2 == R2)
+    {
+        return e;
+    }
+    const double m1 = M1/n1, m2 = M2/n2;            // the particles' masses
+    const double muParticles = m1*m2/(m1 + m2);
+    const double muParcels = M1*M2/(M1 + M2);
+    const double s =
+        (r1 + r2)*(r1 + r2)*n1*n2*muParticles/((R1 + R2)*(R1 + R2)*muParcels);
+    return std::sqrt(std::max(0.0, 1 - s*(1 - e*e)));
+}
 
 //- Counts of one step.
 struct StepStatistics
@@ -185,6 +234,11 @@ private:
         unsigned count = 0;
         int events = 0;
         long long id = -1;      //!< Body::id
+        double wallRadius = 0;  //!< radius at walls (Body::wallRadius)
+        double particles = 1;   //!< Body::particles
+
+        //- The larger of the two radii: the reach of its swept volume
+        double reach() const { return std::max(sphere.radius, wallRadius); }
     };
 
     std::vector<WallFace> faces_;
@@ -355,7 +409,7 @@ private:
 
     Box sweptBox(const State& s) const
     {
-        return Box::swept(s.position, positionAt(s, dt_), s.sphere.radius);
+        return Box::swept(s.position, positionAt(s, dt_), s.reach());
     }
 
     void schedule(const Event& event)
@@ -432,7 +486,7 @@ private:
         faceGrid_.query(sweptBox(a), [&](int f)
         {
             const auto touch = wallContact(
-                faces_[f], x, a.sphere.velocity, a.sphere.radius, dt_ - now);
+                faces_[f], x, a.sphere.velocity, a.wallRadius, dt_ - now);
             if
             (
                 touch && (!best || touch->time < best->time)
@@ -583,6 +637,15 @@ private:
                 return false;      // coincident centres: no normal defined
             }
             ContactLaw law = settings_->pairLaw;
+            if (settings_->scaleRestitution)
+            {
+                law.restitution = pairRestitution
+                (
+                    law.restitution,
+                    a.wallRadius, a.sphere.radius, a.sphere.mass, a.particles,
+                    b.wallRadius, b.sphere.radius, b.sphere.mass, b.particles
+                );
+            }
             law.restitution = restitution(law.restitution, e.time, a, &b);
             law.restitution = overlapRestitution
             (
@@ -618,18 +681,25 @@ private:
             law.restitution = overlapRestitution
             (
                 law.restitution,
-                a.sphere.radius - distanceToFace(face, a.position),
+                a.wallRadius - distanceToFace(face, a.position),
                 e.normal.dot(a.sphere.velocity - face.velocity)
             );
             const Vector impactVelocity = a.sphere.velocity - face.velocity;
-            const double before = kineticEnergy(a.sphere);
+            // A parcel's wall impact is that of its particles: their radius
+            // (the lever arm of the spin and the moment of inertia), the
+            // patch's law as it is
+            Sphere particle = a.sphere;
+            particle.radius = a.wallRadius;
+            const double before = kineticEnergy(particle);
             const Regime regime = collideWithWall(
-                a.sphere, e.normal, face.velocity, law, settings_->rotation);
+                particle, e.normal, face.velocity, law, settings_->rotation);
             if (regime == Regime::separating)
             {
                 return false;
             }
-            stats_.energyDissipated += before - kineticEnergy(a.sphere);
+            a.sphere.velocity = particle.velocity;
+            a.sphere.angularVelocity = particle.angularVelocity;
+            stats_.energyDissipated += before - kineticEnergy(particle);
             ++stats_.wallCollisions;
             finishEvent(a, e.time);
             if (impacts_)
@@ -690,7 +760,7 @@ private:
         const double reach = speed*dt_;
         Box near;
         near.include(a.position);
-        near.grow(a.sphere.radius + reach);
+        near.grow(a.reach() + reach);
 
         // Contact c of i with a partner at d from i's centre (the partner's
         // centre, or the nearest point of a wall face), touching when
@@ -749,7 +819,7 @@ private:
             consider
             (
                 closestPointOnFace(face, a.position) - a.position,
-                a.sphere.radius,
+                a.wallRadius,
                 face.velocity,
                 c
             );
@@ -790,7 +860,7 @@ private:
         double rMax = 0, pathSum = 0;
         for (const Body& b : bodies)
         {
-            rMax = std::max(rMax, b.radius);
+            rMax = std::max({rMax, b.radius, b.wallRadius});
             pathSum += b.velocity.norm()*dt_;
         }
         const double size = 2*rMax + pathSum/std::max<std::size_t>(bodies.size(), 1);
@@ -874,11 +944,21 @@ public:
             const Body& b = bodies[i];
             State& s = states_[i];
             s.sphere.radius = b.radius;
+            s.wallRadius = b.wallRadius > 0 ? b.wallRadius : b.radius;
+            s.particles = b.particles;
             s.sphere.mass = b.mass;
             s.sphere.velocity = b.velocity;
             s.sphere.angularVelocity = b.angularVelocity;
             checkSphere(s.sphere, "body");
             requireFinite(b.position, "body position");
+            if (!(b.wallRadius >= 0) || !std::isfinite(b.wallRadius))
+            {
+                requirePositive(b.wallRadius, "body wall radius");
+            }
+            if (b.particles != 1)
+            {
+                requirePositive(b.particles, "body particles (nParticle)");
+            }
             s.position = b.position;
             s.id = b.id;
             s.time = 0;
@@ -897,7 +977,7 @@ public:
             for (int i = first; i < last; ++i)
             {
                 stats_.wallOverlaps +=
-                    insideWall(states_[i].position, states_[i].sphere.radius, 1e-6);
+                    insideWall(states_[i].position, states_[i].wallRadius, 1e-6);
             }
         }
 

@@ -82,17 +82,43 @@ class BadInput(unittest.TestCase):
         self.expectFatal("sortInterval", {"e": 0.9, "mu": 0.3, "sortInterval": -2},
                          ["sortInterval = -2", "must be >= 0"])
 
-    def test_nParticleNotOne(self):
+    def nParticleEdit(self, value):
         def edit(case):
             path = os.path.join(case.path, "0", "lagrangian", "kinematicCloud", "nParticle")
             with open(path) as f:
                 text = f.read()
             with open(path, "w") as f:
-                # written as a uniform list, "2{1}"
-                f.write(text.replace("2{1}", "2{2}"))
-        self.expectFatal("nParticle", {"e": 0.9, "mu": 0.3},
-                         ["nParticle = 2", "parcelBasisType fixed; nParticle 1;"], edit)
+                # written as a uniform list, "2{1}"; the second parcel is bad
+                f.write(text.replace("2{1}", "2(1 %s)" % value))
+        return edit
 
+    def test_nParticleZero(self):
+        self.expectFatal("nParticleZero", {"e": 0.9, "mu": 0.3},
+                         ["origProc 0, origId 1", "nParticle = 0", "finite number of particles > 0"],
+                         self.nParticleEdit("0"))
+
+    def test_nParticleNegative(self):
+        self.expectFatal("nParticleNegative", {"e": 0.9, "mu": 0.3},
+                         ["origProc 0, origId 1", "nParticle = -2.5", "> 0"],
+                         self.nParticleEdit("-2.5"))
+
+    def test_parcelsUnknown(self):
+        self.expectFatal("parcelsUnknown", {"e": 0.9, "mu": 0.3, "parcels": "equivalentSize"},
+                         ["parcels = equivalentSize", "Allowed", "equivalentVolume", "particle"])
+
+    def test_parcelsNumber(self):
+        self.expectFatal("parcelsNumber", {"e": 0.9, "mu": 0.3, "parcels": 8},
+                         ["parcels = 8", "Allowed", "equivalentVolume"])
+
+    def test_scaleRestitutionNotBool(self):
+        self.expectFatal("scaleRestitution", {"e": 0.9, "mu": 0.3, "scaleRestitution": "maybe"},
+                         ["scaleRestitution = maybe", "not a switch", "true or false"])
+
+    def test_scaleRestitutionWithParticle(self):
+        self.expectFatal("scaleWithParticle", {"e": 0.9, "mu": 0.3, "parcels": "particle",
+                                               "scaleRestitution": True},
+                         ["scaleRestitution true", "needs 'parcels equivalentVolume'",
+                          "scaleRestitution false"])
 
 if __name__ == "__main__":
     unittest.main()

@@ -348,6 +348,32 @@ def main():
                         peakPhi=float(phi[i]), peakSide=wallSide(phi[i]),
                         perArea=perArea, massFace=eWin / mSand)
 
+    # Noise of the erosion map: the window cut in two halves at the written
+    # time nearest its middle; each half's Finnie (or first model's) map per
+    # area per mass of sand, their peaks, and the RMS difference of the two
+    # maps relative to the RMS of the whole window's map
+    halves = None
+    if avail and d0 is not None:
+        key, field, label, isVol = avail[0]
+        inside = [(t, d) for t, d in times if t0 < t < tEnd]
+        sM = None
+        if inside:
+            tM, dM = min(inside, key=lambda td: abs(td[0] - 0.5 * (t0 + tEnd)))
+            sM = stateAt(steps, tM)
+        if sM is not None and fieldAt(dM, field) is not None:
+            conv = rhoW if isVol else 1.0
+            eM = fieldAt(dM, field)
+            a = (eM - fieldAt(d0, field)) * conv / Af / (sM["mIn"] - s0["mIn"])
+            b = (fieldAt(dEnd, field) - eM) * conv / Af / (sEnd["mIn"] - sM["mIn"])
+            whole = res[key]["perArea"]
+            ia, ib = int(np.argmax(a)), int(np.argmax(b))
+            halves = dict(model=label, t0=t0, tM=tM, tEnd=tEnd,
+                          peak1=float(a[ia]), peak2=float(b[ib]),
+                          theta1=float(theta[ia]), theta2=float(theta[ib]),
+                          phi1=float(phi[ia]), phi2=float(phi[ib]),
+                          peakSpread=float(abs(a[ia] - b[ib]) / (0.5 * (a[ia] + b[ib]))),
+                          mapNoise=float(np.sqrt(np.mean((a - b) ** 2)) / np.sqrt(np.mean(whole ** 2))))
+
     impacts = fieldAt(dEnd, IMPACTS)
     impactsWin = windowed(IMPACTS) if impacts is not None else None
     coll = readCollisions(case)
@@ -391,7 +417,8 @@ def main():
                 cpuFlow=cpuF, clockFlow=clockF, cpu=cpu, clock=clock,
                 impacts=float(impacts.sum()) if impacts is not None else None,
                 impactsWindow=float(impactsWin.sum()) if impactsWin is not None else None,
-                collisions=coll, history=history,
+                collisions=coll, history=history, halves=halves,
+                nParticle=float(dictValue(variantFile, "nParticleValue") or 1),
                 models={k: {kk: vv for kk, vv in v.items() if kk not in ("perArea", "massFace")}
                         for k, v in res.items()})
     json.dump(summ, open(os.path.join(case, "summary.json"), "w"), indent=1)
@@ -409,8 +436,8 @@ def writeSummary(s, res, path, rhoW):
              % (os.path.basename(s["case"]), s["SOI"], s["endTime"], s["source"]))
     L.append("| quantity | value | unit |")
     L.append("| --- | --- | --- |")
-    L.append("| parcels injected (1 particle each) / escaped / in domain at end | %s / %s / %s | - |"
-             % (s["parcelsInjected"], s["parcelsEscaped"],
+    L.append("| parcels injected (%g particles each) / escaped / in domain at end | %s / %s / %s | - |"
+             % (s["nParticle"], s["parcelsInjected"], s["parcelsEscaped"],
                 (s["parcelsInjected"] or 0) - (s["parcelsEscaped"] or 0)))
     L.append("| sand mass injected, whole run | %s | kg |" % fmt(s["sandInjected"]))
     L.append("| normalisation window | %s | - |" % s["window"])
@@ -448,6 +475,15 @@ def writeSummary(s, res, path, rhoW):
              "(90 deg); phi: around the pipe, 0 = outer wall (extrados), +-180 = inner "
              "wall (intrados), +-90 = sides (+-y). Peak: the face of largest windowed "
              "eroded mass per face area. Depth = mass per area / steel density.\n")
+    h = s.get("halves")
+    if h:
+        L.append("Noise of the erosion map (%s), the window in two halves %g-%g and %g-%g s: "
+                 "peak %s at theta %.1f, phi %.0f and %s at theta %.1f, phi %.0f [kg/m2 per kg]; "
+                 "peak spread |p1 - p2|/mean = %.1f %%; map noise RMS(half 1 - half 2)/RMS(window) "
+                 "= %.2f.\n"
+                 % (h["model"], h["t0"], h["tM"], h["tM"], h["tEnd"], fmt(h["peak1"]), h["theta1"],
+                    h["phi1"], fmt(h["peak2"]), h["theta2"], h["phi2"], 100 * h["peakSpread"],
+                    h["mapNoise"]))
     if s["history"]:
         L.append("Steadiness check (%s erosion per mass of sand injected, per write "
                  "interval; not shifted by the ~0.014 s transit):\n"

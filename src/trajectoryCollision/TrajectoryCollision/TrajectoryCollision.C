@@ -50,6 +50,40 @@ inline void checkKeywords
     }
 }
 
+//- The switch key of dict (true/false, on/off, yes/no), or def when
+//  absent; anything else is a FatalIOError naming the key and what is
+//  allowed
+inline bool readSwitch
+(
+    const dictionary& dict,
+    const word& key,
+    const bool def,
+    const word& context
+)
+{
+    const entry* ePtr = dict.findEntry(key, keyType::LITERAL);
+    if (!ePtr)
+    {
+        return def;
+    }
+    ITstream& is = ePtr->stream();
+    const token t(is);
+    Switch sw(Switch::INVALID);
+    if (t.isWord() && is.eof())
+    {
+        sw = Switch(t.wordToken(), true);
+    }
+    if (!sw.valid())
+    {
+        FatalIOErrorInFunction(dict)
+            << key << " = " << t << " in " << context
+            << " is not a switch." << nl
+            << "    Allowed: true or false (on/off, yes/no)"
+            << exit(FatalIOError);
+    }
+    return bool(sw);
+}
+
 //- CPU time of the calling thread [s]
 static scalar threadCpuTime()
 {
@@ -58,8 +92,9 @@ static scalar threadCpuTime()
     return t.tv_sec + 1e-9*t.tv_nsec;
 }
 
-//- Number of scalars packed per parcel: x, U, omega, r, m, origProc, origId
-static const label nPacked = 13;
+//- Number of scalars packed per parcel: x, U, omega, r (against parcels),
+//  m (of the parcel), origProc, origId, r (at walls), nParticle
+static const label nPacked = 15;
 
 //- Every processor's field on every processor: all[Pstream::myProcNo()]
 //  is sent to each of the others, theirs received in its place
@@ -192,10 +227,48 @@ void Foam::TrajectoryCollision<CloudType>::readCoeffs()
         ({
             "e", "mu", "walls", "rotation", "ordered",
             "maxEventsPerParcel", "contactDuration", "restingSpeed",
-            "restingOverlap", "sortInterval", "erosion"
+            "restingOverlap", "sortInterval", "erosion", "parcels",
+            "scaleRestitution"
         }),
         context
     );
+
+    // Parcels of several particles: how they collide with each other
+    {
+        const wordList allowed({"equivalentVolume", "particle"});
+        word treatment("equivalentVolume");
+        if (dict.found("parcels"))
+        {
+            ITstream& is = dict.lookup("parcels");
+            const token t(is);
+            if (!t.isWord() || !is.eof() || !allowed.found(t.wordToken()))
+            {
+                FatalIOErrorInFunction(dict)
+                    << "parcels = " << t << " in "
+                    << context << " is not a parcel treatment." << nl
+                    << "    Allowed: equivalentVolume or particle"
+                    << " (equivalentVolume: a parcel collides with parcels"
+                    << " as one sphere of its particles' volume; particle:"
+                    << " as one particle)" << exit(FatalIOError);
+            }
+            treatment = t.wordToken();
+        }
+        equivalentVolume_ = treatment == "equivalentVolume";
+        settings_.scaleRestitution =
+            readSwitch(dict, "scaleRestitution", equivalentVolume_, context);
+        if (!equivalentVolume_ && settings_.scaleRestitution)
+        {
+            FatalIOErrorInFunction(dict)
+                << "scaleRestitution true in " << context << " needs"
+                << " 'parcels equivalentVolume'." << nl
+                << "    With 'parcels particle' a parcel collides as one"
+                << " particle of diameter d: its collisions are nParticle"
+                << " times too rare, which no restitution can make up for"
+                << " beyond nParticle = 1/(1 - e^2)." << nl
+                << "    Allowed with 'parcels particle': scaleRestitution"
+                << " false (or leave it out)" << exit(FatalIOError);
+        }
+    }
 
     settings_.pairLaw = readLaw(dict, context);
     settings_.rotation = dict.lookupOrDefault<bool>("rotation", true);
@@ -592,9 +665,11 @@ void Foam::TrajectoryCollision<CloudType>::accumulateErosion
         const hardSphere::Body& b = bodies[impact.body];
         const scalar U = impact.velocity.norm();
         const scalar alpha = hardSphere::impactAngle(impact.velocity, impact.normal);
-        add(impactsPtr_, f, 1);
+        // A parcel's impact is nParticle impacts of its particles (their
+        // diameter; the eroded amounts are per unit mass: the parcel's mass)
+        add(impactsPtr_, f, b.particles);
         if (finnie_) add(finniePtr_, f, finnieCoeffs_.volume(b.mass, U, alpha));
-        if (oka_) add(okaPtr_, f, b.mass*okaCoeffs_.ratio(2*b.radius, U, alpha));
+        if (oka_) add(okaPtr_, f, b.mass*okaCoeffs_.ratio(2*b.wallRadius, U, alpha));
         if (ecrc_) add(ecrcPtr_, f, b.mass*ecrcCoeffs_.ratio(U, alpha));
     }
 }
@@ -679,6 +754,55 @@ void Foam::TrajectoryCollision<CloudType>::sortCloud(CloudType& cloud) const
 
 
 template<class CloudType>
+void Foam::TrajectoryCollision<CloudType>::reportParcels
+(
+    scalar minScale,
+    scalar maxScale
+) const
+{
+    reduce(minScale, minOp<scalar>());
+    reduce(maxScale, maxOp<scalar>());
+    if (maxScale < minScale)
+    {
+        return;     // no parcels yet
+    }
+    if (minScale < loggedMinScale_ || maxScale > loggedMaxScale_)
+    {
+        loggedMinScale_ = min(loggedMinScale_, minScale);
+        loggedMaxScale_ = max(loggedMaxScale_, maxScale);
+        Info<< "    trajectory parcels: " << parcelTreatment().c_str()
+            << "; d_p/d of the cloud from " << minScale << " to "
+            << maxScale << nl;
+    }
+}
+
+
+template<class CloudType>
+Foam::string
+Foam::TrajectoryCollision<CloudType>::parcelTreatment() const
+{
+    if (!equivalentVolume_)
+    {
+        return
+            "particle (a parcel collides with parcels as one particle of"
+            " diameter d, d_p = d, restitution unscaled)";
+    }
+    return
+        string
+        (
+            "equivalentVolume (a parcel collides with parcels as one sphere"
+            " of its particles' volume, d_p = d nParticle^(1/3)), restitution "
+        )
+      + (
+            settings_.scaleRestitution
+          ? "scaled (scaleRestitution true: 1 - e_p^2 = s (1 - e^2))"
+          : "unscaled (scaleRestitution false)"
+        )
+      + "; walls: the particles' radius and impacts, x nParticle";
+}
+
+
+template<class CloudType>
 void Foam::TrajectoryCollision<CloudType>::resolveStep() const
 {
     using namespace trajectoryCollisionDetail;
@@ -717,22 +841,29 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
     vectorField halfKick(cloud.size());     // a dt/2 of each parcel
     std::vector<parcelType*> local(cloud.size());
     scalar maxKick = 0;
+    scalar minScale = GREAT, maxScale = -GREAT;     // d_p/d of the parcels
     label n = 0;
     for (parcelType& p : cloud)
     {
         local[n] = &p;
         p.f() = Zero;
         p.torque() = Zero;
-        if (mag(p.nParticle() - 1) > 1e-9)
+        const scalar nParticle = p.nParticle();
+        if (!(nParticle > 0) || !std::isfinite(nParticle))
         {
             FatalErrorInFunction
-                << "Parcel " << p.origId() << " (processor " << p.origProc()
-                << ") carries nParticle = " << p.nParticle() << "." << nl
-                << "    The trajectory collision model tracks real particles:"
-                << " every parcel must be one particle." << nl
-                << "    Set 'parcelBasisType fixed; nParticle 1;' in the"
-                << " injection model." << exit(FatalError);
+                << "Parcel origProc " << p.origProc() << ", origId "
+                << p.origId() << " carries nParticle = " << nParticle
+                << "." << nl
+                << "    A parcel must carry a finite number of particles"
+                << " > 0 (nParticle need not be an integer)."
+                << exit(FatalError);
         }
+        // Its radius against the other parcels: that of one sphere of its
+        // particles' volume (equivalentVolume), or of one particle
+        const scalar scale = equivalentVolume_ ? cbrt(nParticle) : 1.0;
+        minScale = min(minScale, scale);
+        maxScale = max(maxScale, scale);
         halfKick[n] =
             gravity_
           ? vector(0.5*dt*g*(1 - rhoc[p.cell()]/p.rho()))
@@ -751,12 +882,16 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
             q[3 + c] = w[c];
             q[6 + c] = omega[c];
         }
-        q[9] = 0.5*p.d();
-        q[10] = p.mass();
+        q[9] = 0.5*p.d()*scale;
+        q[10] = p.mass()*nParticle;
         q[11] = p.origProc();
         q[12] = p.origId();
+        q[13] = 0.5*p.d();
+        q[14] = nParticle;
         ++n;
     }
+
+    reportParcels(minScale, maxScale);
 
     // Every processor resolves the whole step (see Description)
     List<scalarField> allPacked(Pstream::nProcs());
@@ -789,6 +924,8 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
             body.mass = b[10];
             body.id = (static_cast<long long>(b[11]) << 32)
                     + static_cast<long long>(b[12]);
+            body.wallRadius = b[13];
+            body.particles = b[14];
             bodies.push_back(body);
         }
     }
@@ -888,7 +1025,10 @@ Foam::TrajectoryCollision<CloudType>::TrajectoryCollision
     finnie_(false),
     oka_(false),
     ecrc_(false),
-    gravity_(false)
+    gravity_(false),
+    equivalentVolume_(true),
+    loggedMinScale_(GREAT),
+    loggedMaxScale_(-GREAT)
 {
     using trajectoryCollisionDetail::toEigen;
 
@@ -930,6 +1070,7 @@ Foam::TrajectoryCollision<CloudType>::TrajectoryCollision
         Info<< " (contactDuration " << settings_.contactDuration << " s)";
     }
     Info<< nl;
+    Info<< "    trajectory parcels: " << parcelTreatment().c_str() << nl;
     Info<< "    trajectory resting contacts: ";
     if (automaticRestingSpeed_)
     {
@@ -1021,7 +1162,10 @@ Foam::TrajectoryCollision<CloudType>::TrajectoryCollision
     finnieCoeffs_(cm.finnieCoeffs_),
     okaCoeffs_(cm.okaCoeffs_),
     ecrcCoeffs_(cm.ecrcCoeffs_),
-    gravity_(cm.gravity_)
+    gravity_(cm.gravity_),
+    equivalentVolume_(cm.equivalentVolume_),
+    loggedMinScale_(cm.loggedMinScale_),
+    loggedMaxScale_(cm.loggedMaxScale_)
 {}
 
 

@@ -33,8 +33,22 @@ Description
     and the written velocity is u_fin (plus what the fluid added). Parcels
     that did not collide get f = 0.
 
-    Parcels must carry one particle each (parcelBasisType fixed;
-    nParticle 1): the model tracks real particles.
+    Parcels may carry any number nParticle > 0 of particles (of diameter
+    d, not necessarily an integer number, different from parcel to parcel).
+    With "parcels equivalentVolume" (default) a parcel collides with the
+    other parcels as one sphere of its particles' volume, d_p = d
+    nParticle^(1/3), with the parcel's whole mass; with "scaleRestitution
+    true" (default) the pair restitution of coarse spheres is lowered,
+        1 - e_ij^2 = s_ij (1 - e^2),
+        s_ij = (r_i + r_j)^2 n_i n_j mu(m_i, m_j) / ((R_i + R_j)^2 mu(M_i, M_j))
+    (r, m: the particles' radius and mass; R, M: the parcel's; mu: reduced
+    mass; floored at e_ij = 0), so that the collisions between parcels of
+    each kind dissipate per unit mass what those of their particles would
+    (equal parcels: s = d_p/d). Friction mu is not scaled. With "parcels
+    particle" a parcel collides as one particle of diameter d. At walls a
+    parcel's impact is that of its particles: their radius, the patch's e
+    and mu unscaled, and nParticle impacts for the impact and erosion
+    fields. nParticle = 1 gives exactly the single-particle results.
 
     In parallel runs the parcels of all processors are gathered and every
     processor resolves the same step, so that decomposed runs give the
@@ -92,6 +106,20 @@ Usage
                             //   step is left to the next step's resting
                             //   solution (no collision) while the overlap
                             //   it leaves is within this fraction of r
+        parcels   equivalentVolume; // optional, default; or particle: how a
+                            //   parcel of nParticle particles collides with
+                            //   the other parcels: as one sphere of its
+                            //   particles' volume, d_p = d nParticle^(1/3)
+                            //   (equivalentVolume), or as one particle of
+                            //   diameter d (particle); both with the
+                            //   parcel's whole mass. Walls: the particles'
+                            //   radius, nParticle impacts
+        scaleRestitution true; // optional, default true with
+                            //   equivalentVolume: pair restitution of coarse
+                            //   spheres lowered to keep the dissipation per
+                            //   unit mass of the particles (see above);
+                            //   false: the particles' e. With 'parcels
+                            //   particle' only false is allowed (error)
         sortInterval 10;    // optional, default 10; 0 switches it off:
                             //   every this many steps (and at the first
                             //   step of a run) the cloud's parcels are
@@ -231,6 +259,13 @@ class TrajectoryCollision
         //- Is the gravity force active (its half kick enters the paths)?
         bool gravity_;
 
+        //- Parcels collide with parcels as one sphere of their particles'
+        //  volume (true), or as one particle (false)
+        bool equivalentVolume_;
+
+        //- Extremes of d_p/d of the cloud logged so far
+        mutable scalar loggedMinScale_, loggedMaxScale_;
+
 
     // Private Member Functions
 
@@ -269,6 +304,13 @@ class TrajectoryCollision
 
         //- Resolve this step's collisions and set U, f, angularMomentum
         void resolveStep() const;
+
+        //- The parcel treatment, for the log
+        string parcelTreatment() const;
+
+        //- Log the extremes of d_p/d of the cloud (local ones given) when
+        //  they first appear or widen
+        void reportParcels(scalar minScale, scalar maxScale) const;
 
         //- Open the cumulative output file on the master
         void openOutputFile() const;
