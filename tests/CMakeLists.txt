@@ -11,6 +11,7 @@ add_executable(hardSphereTests
     unit/restingContactsTest.cpp
     unit/erosionTest.cpp
     unit/referenceTest.cpp
+    unit/parcelsTest.cpp
 )
 target_link_libraries(hardSphereTests PRIVATE hardSphere GTest::gtest_main Threads::Threads)
 gtest_discover_tests(hardSphereTests PROPERTIES LABELS "unit")

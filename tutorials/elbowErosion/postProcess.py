@@ -262,7 +262,7 @@ def main():
                     help="wall (steel) density for Finnie volume -> mass [kg/m3]")
     ap.add_argument("-settle", type=float, default=0.02,
                     help="window start >= SOI + settle [s]")
-    ap.add_argument("-collect", choices=["compare", "massLoading"],
+    ap.add_argument("-collect", choices=["compare", "massLoading", "parcels"],
                     help="tabulate the summary.json of the cases given (Allrun)")
     ap.add_argument("-elapsed", type=float, default=None,
                     help="-collect: wall time of the whole study [s]")
@@ -658,6 +658,8 @@ def collect(args):
         open(os.path.join(here, "comparison.md"), "w").write("\n".join(L))
         print("\n".join(L))
         return
+    if args.collect == "parcels":
+        return collectParcels(S, here, el)
     # massLoading
     rows = sorted(S, key=lambda s: (s["variant"], s["loading"]))
     L = ["# elbowErosion: mass-loading study\n",
@@ -720,3 +722,45 @@ def collect(args):
 
 if __name__ == "__main__":
     main()
+
+
+def collectParcels(S, here, el):
+    """Allrun -parcelStudy: parcels of N particles, and more sand."""
+    L = ["# elbowErosion: parcels of N particles\n",
+         "trajectory model, `parcels equivalentVolume; scaleRestitution true;` (defaults); "
+         "parcels per second = 50000 x sand / N; eroded mass per mass of sand over the "
+         "steady window; peak: face of largest eroded mass per area (Finnie, kg/m2 per kg of "
+         "sand) at theta along the bend, phi around the pipe (0 = outer wall). Noise: the "
+         "window cut in two halves, Finnie peak of each half (spread |p1 - p2|/mean) and "
+         "RMS(half 1 - half 2)/RMS(window) over the faces of elbowWall.%s\n" % el,
+         "| particles per parcel N | sand x | parcels injected | particles injected | mass loading [%] "
+         "| eroded / sand, Finnie [kg/kg] | Oka [kg/kg] | E/CRC [kg/kg] "
+         "| peak Finnie [kg/m2 per kg] at theta, phi | Oka peak at theta | E/CRC peak at theta "
+         "| halves: peaks, spread | map noise | pair / wall collisions since SOI "
+         "| elbowWall impacts (window) | DPMFoam sand stage CPU / wall [s] |",
+         "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    base = None
+    for s in S:
+        n = s.get("nParticle", 1)
+        if base is None:
+            base = s
+        sand = s["sandRate"] / base["sandRate"] if base["sandRate"] else float("nan")
+        f = s["models"].get("finnie")
+        o = s["models"].get("oka")
+        e = s["models"].get("ecrc")
+        h = s.get("halves") or {}
+        c = s.get("collisions") or {}
+        L.append("| %g | %.3g | %s | %s | %.2f | %s | %s | %s | %s at %.0f, %.0f deg | %.0f deg | %.0f deg "
+                 "| %s / %s, %.0f %% | %.2f | %d / %d | %s | %s / %s |"
+                 % (n, sand, s["parcelsInjected"], fmt(n * (s["parcelsInjected"] or 0)),
+                    100 * s["loading"], fmt(mratio(s, "finnie")), fmt(mratio(s, "oka")),
+                    fmt(mratio(s, "ecrc")), fmt(f["peak"]), f["peakTheta"], f["peakPhi"],
+                    o["peakTheta"], e["peakTheta"],
+                    fmt(h.get("peak1")), fmt(h.get("peak2")), 100 * h.get("peakSpread", float("nan")),
+                    h.get("mapNoise", float("nan")), c.get("pair", 0), c.get("wall", 0),
+                    fmt(s["impactsWindow"]), fmt(s["cpu"], 4), fmt(s["clock"], 4)))
+    if S:
+        L.append("\nFlow stage (shared, 0-%g s): CPU %s s, wall %s s.\n"
+                 % (S[0]["SOI"], fmt(S[0]["cpuFlow"], 4), fmt(S[0]["clockFlow"], 4)))
+    open(os.path.join(here, "parcels.md"), "w").write("\n".join(L))
+    print("\n".join(L))
