@@ -225,14 +225,17 @@ class ParcelMomentum(unittest.TestCase):
     ASCII with 17 digits and ~1e3 collisions), the kinetic energy
     (translation and spin, per parcel n m) never rises."""
 
-    def run_case(self, name, coeffs, values, parcels, L):
+    def run_case(self, name, coeffs, values, parcels, L, nProcs=1):
         case = BoxCase(os.path.join(WORK, "ParcelMomentum_" + name), size=(L, L, L),
                        cells=(4, 4, 4), deltaT=2e-3, endTime=4e-2, writeInterval=5,
                        periodic="xyz", coeffs=coeffs)
         case.write(parcels)
         case.prepare()
         set_nParticle(case, values)
-        case.solve()
+        if nProcs > 1:
+            case.solveParallel(nProcs)
+        else:
+            case.solve()
         return case, case.states()
 
     def check(self, case, states, values):
@@ -278,7 +281,20 @@ class ParcelMomentum(unittest.TestCase):
             self.assertAlmostEqual(float(m.group(1)), lo, delta=1e-5)
             self.assertAlmostEqual(float(m.group(2)), hi, delta=1e-5)
             self.assertIn("trajectory parcels: " + name, case.log)
-
+            if name == "equivalentVolume":
+                serial = states
+        # 2 ranks: the serial states at the first written time (5 steps; 1e-10
+        # relative to 1 m, m/s, rad/s: the track across processor and cyclic
+        # boundaries rounds off, and later the gas's chaos amplifies it), and
+        # the same conservation laws to the end
+        case, states = self.run_case("parallel", {"e": 0.8, "mu": 0.3}, values, parcels, L, 2)
+        self.check(case, states, values)
+        t = sorted(serial)[1]
+        for p, q in zip(serial[t], states[t]):
+            self.assertEqual((p.origProc, p.origId), (q.origProc, q.origId))
+            for a, b in zip(p.x + p.U + p.omega, q.x + q.U + q.omega):
+                self.assertAlmostEqual(a, b, delta=1e-10 * max(1, abs(a)),
+                                       msg="t %g parcel %d" % (t, p.origId))
 
 # --------------------------------------------------------------- walls ----
 class ParcelWalls(unittest.TestCase):

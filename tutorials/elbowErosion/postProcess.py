@@ -436,7 +436,7 @@ def writeSummary(s, res, path, rhoW):
              % (os.path.basename(s["case"]), s["SOI"], s["endTime"], s["source"]))
     L.append("| quantity | value | unit |")
     L.append("| --- | --- | --- |")
-    L.append("| parcels injected (%g particles each) / escaped / in domain at end | %s / %s / %s | - |"
+    L.append("| parcels injected (nParticle %g) / escaped / in domain at end | %s / %s / %s | - |"
              % (s["nParticle"], s["parcelsInjected"], s["parcelsEscaped"],
                 (s["parcelsInjected"] or 0) - (s["parcelsEscaped"] or 0)))
     L.append("| sand mass injected, whole run | %s | kg |" % fmt(s["sandInjected"]))
