@@ -192,16 +192,20 @@ def readCollisions(case):
         "collisions.dat")), key=lambda f: float(os.path.basename(os.path.dirname(f))))
     if not files:
         return None
-    names, last = None, None
+    names, last, cpu = None, None, 0.0
     for line in open(files[-1]):
         if line.startswith("# time "):
             names = line[1:].split()
         elif not line.startswith("#") and line.strip():
             last = line.split()
+            if names and "cpu" in names:
+                cpu += float(last[names.index("cpu")])
     if not names or not last:
         return None
     d = dict(zip(names, (float(x) for x in last)))
-    return {k[3:].lower(): d[k] for k in d if k.startswith("sum")}
+    out = {k[3:].lower(): d[k] for k in d if k.startswith("sum")}
+    out["modelCpu"] = cpu       # the model's own CPU time, summed over the steps
+    return out
 
 
 # ------------------------------------------------------------ geometry ------
@@ -451,6 +455,9 @@ def writeSummary(s, res, path, rhoW):
         c = s["collisions"]
         L.append("| trajectory collisions since SOI: pair / wall (all walls) | %d / %d | - |"
                  % (c.get("pair", 0), c.get("wall", 0)))
+        if "modelCpu" in c:
+            L.append("| trajectory model's own CPU, sand stage (collisions.dat) | %s | s |"
+                     % fmt(c["modelCpu"], 3))
     L.append("| DPMFoam CPU (ExecutionTime) flow stage / sand stage | %s / %s | s |"
              % (fmt(s["cpuFlow"], 4), fmt(s["cpu"], 4)))
     L.append("| DPMFoam wall clock (ClockTime) flow stage / sand stage | %s / %s | s |"
@@ -719,11 +726,6 @@ def collect(args):
     fig.savefig(os.path.join(here, "massLoading.png"), dpi=110, bbox_inches="tight")
     plt.close(fig)
 
-
-if __name__ == "__main__":
-    main()
-
-
 def collectParcels(S, here, el):
     """Allrun -parcelStudy: parcels of N particles, and more sand."""
     L = ["# elbowErosion: parcels of N particles\n",
@@ -737,8 +739,8 @@ def collectParcels(S, here, el):
          "| eroded / sand, Finnie [kg/kg] | Oka [kg/kg] | E/CRC [kg/kg] "
          "| peak Finnie [kg/m2 per kg] at theta, phi | Oka peak at theta | E/CRC peak at theta "
          "| halves: peaks, spread | map noise | pair / wall collisions since SOI "
-         "| elbowWall impacts (window) | DPMFoam sand stage CPU / wall [s] |",
-         "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+         "| elbowWall impacts (window) | DPMFoam sand stage CPU / wall [s] | model's own CPU [s] |",
+         "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     base = None
     for s in S:
         n = s.get("nParticle", 1)
@@ -751,16 +753,21 @@ def collectParcels(S, here, el):
         h = s.get("halves") or {}
         c = s.get("collisions") or {}
         L.append("| %g | %.3g | %s | %s | %.2f | %s | %s | %s | %s at %.0f, %.0f deg | %.0f deg | %.0f deg "
-                 "| %s / %s, %.0f %% | %.2f | %d / %d | %s | %s / %s |"
+                 "| %s / %s, %.0f %% | %.2f | %d / %d | %s | %s / %s | %s |"
                  % (n, sand, s["parcelsInjected"], fmt(n * (s["parcelsInjected"] or 0)),
                     100 * s["loading"], fmt(mratio(s, "finnie")), fmt(mratio(s, "oka")),
                     fmt(mratio(s, "ecrc")), fmt(f["peak"]), f["peakTheta"], f["peakPhi"],
                     o["peakTheta"], e["peakTheta"],
                     fmt(h.get("peak1")), fmt(h.get("peak2")), 100 * h.get("peakSpread", float("nan")),
                     h.get("mapNoise", float("nan")), c.get("pair", 0), c.get("wall", 0),
-                    fmt(s["impactsWindow"]), fmt(s["cpu"], 4), fmt(s["clock"], 4)))
+                    fmt(s["impactsWindow"]), fmt(s["cpu"], 4), fmt(s["clock"], 4),
+                    fmt(c.get("modelCpu"), 3)))
     if S:
         L.append("\nFlow stage (shared, 0-%g s): CPU %s s, wall %s s.\n"
                  % (S[0]["SOI"], fmt(S[0]["cpuFlow"], 4), fmt(S[0]["clockFlow"], 4)))
     open(os.path.join(here, "parcels.md"), "w").write("\n".join(L))
     print("\n".join(L))
+
+
+if __name__ == "__main__":
+    main()
