@@ -70,6 +70,7 @@ DOC = os.path.join(ROOT, "doc", "parcels")
 REFERENCE = os.path.join(ROOT, "build", "applications", "reference", "hardSphereReference")
 D, RHO, RHO_FLUID = 0.001, 2500.0, 1.2
 NPART = 1728
+NOPAIR = False
 SIZES = [1, 8, 27, 64]
 ALPHA = 0.075
 
@@ -176,17 +177,17 @@ def run_reference(work, name, st, parcels, L, times):
             "runTime": wall}
 
 
-def pair_coeffs(e_alpha, wall_alpha, mu):
+def pair_coeffs(e_alpha, wall_alpha, mu, crs=4):
     return {
         "maxInteractionDistance": 1.2 * D * 4,
         "writeReferredParticleCloud": "no",
         "pairModel": "pairSpringSliderDashpot",
         "pairSpringSliderDashpotCoeffs": {
             "useEquivalentSize": "yes", "volumeFactor": 1, "alpha": e_alpha, "b": 1.5,
-            "mu": mu, "cohesionEnergyDensity": 0, "collisionResolutionSteps": 4},
+            "mu": mu, "cohesionEnergyDensity": 0, "collisionResolutionSteps": crs},
         "wallModel": "wallLocalSpringSliderDashpot",
         "wallLocalSpringSliderDashpotCoeffs": {
-            "useEquivalentSize": "yes", "volumeFactor": 1, "collisionResolutionSteps": 4,
+            "useEquivalentSize": "yes", "volumeFactor": 1, "collisionResolutionSteps": crs,
             "walls": {"youngsModulus": 1e6, "poissonsRatio": 0.35, "alpha": wall_alpha,
                       "b": 1.5, "mu": 0, "cohesionEnergyDensity": 0}},
     }
@@ -210,9 +211,9 @@ def execution_time(log):
 
 def run_variant(work, name, st, N, variant, seed, parcels, L, tEnd):
     nOut = st["nOut"]
-    steps = 2 if variant != "pair" else 1
+    steps = 2 if not variant.startswith("pair") else 1
     dt = tEnd / nOut / steps
-    if name == "gravity" and variant != "pair":
+    if name == "gravity" and not variant.startswith("pair"):
         dt = tEnd / nOut / 10          # the solver's gravity is first order in dt
         steps = 10
     kw = dict(size=L, cells=(4, 4, 4) if name != "gravity" else (4, 4, 8), deltaT=dt,
@@ -225,7 +226,8 @@ def run_variant(work, name, st, N, variant, seed, parcels, L, tEnd):
         case = StudyCase(path, collisionModel="trajectory", coeffs=coeffs, **kw)
     else:
         case = StudyCase(path, collisionModel="pairCollision",
-                         coeffs=pair_coeffs(ALPHA, ALPHA if st["wallE"] < 1 else 0.0, st["mu"]), **kw)
+                         coeffs=pair_coeffs(ALPHA, ALPHA if st["wallE"] < 1 else 0.0, st["mu"],
+                                            12 if variant == "pair12" else 4), **kw)
     case.write(parcels)
     case.prepare()
     set_nParticle(case, [float(N)] * len(parcels))
@@ -235,7 +237,7 @@ def run_variant(work, name, st, N, variant, seed, parcels, L, tEnd):
     # act on it), of the particles at N = 1
     s = read_states(os.path.join(case.path, "parcels.dat"), 3, D / 2 * N ** (1 / 3))
     pair = None
-    if variant != "pair":
+    if not variant.startswith("pair"):
         rows = np.atleast_2d(np.loadtxt(os.path.join(
             case.path, "postProcessing", "kinematicCloud", "trajectoryCollision", "0",
             "collisions.dat")))
@@ -279,8 +281,10 @@ def study(work, names):
             variants = [("traj", s) for s in ((1, 2, 3) if N > 1 else (1,))]
             if N > 1:
                 variants.append(("unscaled", 1))
-            if name != "friction":
+            if name != "friction" and not NOPAIR:
                 variants.append(("pair", 1))
+                if N > 1:
+                    variants.append(("pair12", 1))
             for variant, seed in variants:
                 parcels, _ = scene(name, N, seed, meanSquare=ms0) if N > 1 else (particles, L)
                 run = run_variant(work, name, st, N, variant, seed, parcels, L, tEnd)
@@ -297,7 +301,7 @@ def study(work, names):
 
 # -- report -------------------------------------------------------------------
 LABEL = {"traj": "trajectory (scaleRestitution true)", "unscaled": "trajectory, scaleRestitution false",
-         "pair": "pairCollision useEquivalentSize"}
+         "pair": "pairCollision useEquivalentSize, crs 4", "pair12": "pairCollision useEquivalentSize, crs 12"}
 
 
 def summarise(rs, key):
@@ -350,11 +354,11 @@ def plots(results):
         r0 = np.array(ref["s"])[:, 0]
         ax.plot(ref["times"], r0 / r0[0], "k-", lw=2.5, label="exact, %d particles" % NPART)
         colours = {1: "C0", 8: "C1", 27: "C2", 64: "C3"}
-        styles = {"traj": "-", "unscaled": "--", "pair": ":"}
+        styles = {"traj": "-", "unscaled": "--", "pair": ":", "pair12": "-."}
         for r in res["runs"]:
-            if r["seed"] != 1:
-                continue
             a = np.array(r["s"])[:, 0]
+            if r["seed"] != 1 or a[-1] > 10 * a[0]:
+                continue        # one seed; runs that blew up are in the table
             ax.plot(r["times"], a / r0[0], styles[r["variant"]], color=colours[r["N"]], marker=".",
                     label="N = %d, %s" % (r["N"], LABEL[r["variant"]]))
         ax.set_yscale("log")
@@ -367,20 +371,21 @@ def plots(results):
         fig.savefig(os.path.join(DOC, "cooling.png"), dpi=110)
         plt.close(fig)
     fig, axes = plt.subplots(1, len(results), figsize=(5.5 * len(results), 4.6), squeeze=False)
-    markers = {"traj": "o", "unscaled": "s", "pair": "^"}
+    markers = {"traj": "o", "unscaled": "s", "pair": "^", "pair12": "v"}
     for ax, (name, res) in zip(axes[0], results.items()):
-        for v in ("traj", "unscaled", "pair"):
+        for v in ("traj", "unscaled", "pair", "pair12"):
             rs = [r for r in res["runs"] if r["variant"] == v]
             if not rs:
                 continue
-            ax.loglog([r["runTime"] for r in rs], [max(r["errT"], 1e-4) for r in rs],
+            ax.loglog([max(r["runTime"], 0.01) for r in rs], [min(max(r["errT"], 1e-4), 10) for r in rs],
                       markers[v], label=LABEL[v])
             for r in rs:
                 if r["seed"] == 1:
-                    ax.annotate("N=%d" % r["N"], (r["runTime"], max(r["errT"], 1e-4)), fontsize=6,
+                    ax.annotate("N=%d" % r["N"], (max(r["runTime"], 0.01), min(max(r["errT"], 1e-4), 10)),
+                                fontsize=6,
                                 textcoords="offset points", xytext=(3, 3))
         ax.set_xlabel("solver run time (CPU s)")
-        ax.set_ylabel("relative L2 error of <v^2>(t)")
+        ax.set_ylabel("relative L2 error of <v^2>(t) (runs that blew up at 10)")
         ax.set_title(name, fontsize=10)
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=7)
@@ -390,15 +395,21 @@ def plots(results):
 
 
 def main():
+    global NPART, NOPAIR, DOC
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--work", default=os.path.join(ROOT, "build", "studies", "parcels"))
     ap.add_argument("--scenes", nargs="+", default=["cooling", "gravity", "friction"],
                     choices=["cooling", "gravity", "friction"])
     ap.add_argument("--replot", action="store_true")
+    ap.add_argument("--particles", type=int, default=NPART,
+                    help="particles of the gas (default %d; divisible by the sizes)" % NPART)
+    ap.add_argument("--noPair", action="store_true", help="no pairCollision runs")
+    ap.add_argument("--doc", default=DOC, help="output folder (default doc/parcels)")
     ap.add_argument("--sizes", nargs="+", type=int, default=SIZES,
                     help="particles per parcel (divisors of %d)" % NPART)
     args = ap.parse_args()
     SIZES[:] = args.sizes
+    NPART, NOPAIR, DOC = args.particles, args.noPair, args.doc
     os.makedirs(DOC, exist_ok=True)
     jpath = os.path.join(DOC, "results.json")
     t0 = time.time()

@@ -19,6 +19,12 @@ granular temperature per unit mass, <v^2>, at every output time.
   sigma_particles^2 with the collisions each has counted up to t (the
   parcels' gas has ~16 times fewer: 8 times fewer bodies, each colliding
   half as often). Every output time must agree within 3 sigma (+1e-9).
+  (Besides the noise the coarse gas cools a little slower, by an amount
+  set by the box in units of d_p, likely the walls, which exclude more of
+  a coarse sphere's partners: at this L = 17.4 d_p,
+  applications/studies/parcels.py measures +4 +- 1 % at the end over 3
+  seeds (4096 particles), inside 3 sigma = 8.8 %; this test's gas
+  measures +1.2 %. It grows in smaller boxes: +12 % at L = 13 d_p.)
   With scaleRestitution false the coarse gas cools d_p/d = 2 times too
   slowly (Haff's 1/tau is proportional to (1 - e^2)/d): the test asserts
   that it is off by more than 3 sigma at the end, by the amount Haff's law
