@@ -13,6 +13,7 @@ add_executable(hardSphereTests
     unit/referenceTest.cpp
     unit/tangentialRestitutionTest.cpp
     unit/wallFaceTest.cpp
+    unit/parcelsTest.cpp
 )
 target_link_libraries(hardSphereTests PRIVATE hardSphere GTest::gtest_main Threads::Threads)
 gtest_discover_tests(hardSphereTests PROPERTIES LABELS "unit")
@@ -49,6 +50,12 @@ endforeach()
 # Wall faces of any shape: an obstacle's edge and corner, a non-convex face
 foreach(class ObstacleEdgeAndCorner NonConvexFace)
     tc_solver_test(test_walls ${class})
+endforeach()
+
+# Parcels of several particles (nParticle != 1): coarse-grained cooling
+# against the exact run of the particles, momentum, walls and erosion
+foreach(class ParcelCooling ParcelMomentum ParcelWalls)
+    tc_solver_test(test_parcels ${class})
 endforeach()
 
 # Stiff and extreme cases (each prints RESULT lines for the README table)

@@ -192,16 +192,20 @@ def readCollisions(case):
         "collisions.dat")), key=lambda f: float(os.path.basename(os.path.dirname(f))))
     if not files:
         return None
-    names, last = None, None
+    names, last, cpu = None, None, 0.0
     for line in open(files[-1]):
         if line.startswith("# time "):
             names = line[1:].split()
         elif not line.startswith("#") and line.strip():
             last = line.split()
+            if names and "cpu" in names:
+                cpu += float(last[names.index("cpu")])
     if not names or not last:
         return None
     d = dict(zip(names, (float(x) for x in last)))
-    return {k[3:].lower(): d[k] for k in d if k.startswith("sum")}
+    out = {k[3:].lower(): d[k] for k in d if k.startswith("sum")}
+    out["modelCpu"] = cpu       # the model's own CPU time, summed over the steps
+    return out
 
 
 # ------------------------------------------------------------ geometry ------
@@ -262,7 +266,7 @@ def main():
                     help="wall (steel) density for Finnie volume -> mass [kg/m3]")
     ap.add_argument("-settle", type=float, default=0.02,
                     help="window start >= SOI + settle [s]")
-    ap.add_argument("-collect", choices=["compare", "massLoading"],
+    ap.add_argument("-collect", choices=["compare", "massLoading", "parcels"],
                     help="tabulate the summary.json of the cases given (Allrun)")
     ap.add_argument("-elapsed", type=float, default=None,
                     help="-collect: wall time of the whole study [s]")
@@ -348,6 +352,32 @@ def main():
                         peakPhi=float(phi[i]), peakSide=wallSide(phi[i]),
                         perArea=perArea, massFace=eWin / mSand)
 
+    # Noise of the erosion map: the window cut in two halves at the written
+    # time nearest its middle; each half's Finnie (or first model's) map per
+    # area per mass of sand, their peaks, and the RMS difference of the two
+    # maps relative to the RMS of the whole window's map
+    halves = None
+    if avail and d0 is not None:
+        key, field, label, isVol = avail[0]
+        inside = [(t, d) for t, d in times if t0 < t < tEnd]
+        sM = None
+        if inside:
+            tM, dM = min(inside, key=lambda td: abs(td[0] - 0.5 * (t0 + tEnd)))
+            sM = stateAt(steps, tM)
+        if sM is not None and fieldAt(dM, field) is not None:
+            conv = rhoW if isVol else 1.0
+            eM = fieldAt(dM, field)
+            a = (eM - fieldAt(d0, field)) * conv / Af / (sM["mIn"] - s0["mIn"])
+            b = (fieldAt(dEnd, field) - eM) * conv / Af / (sEnd["mIn"] - sM["mIn"])
+            whole = res[key]["perArea"]
+            ia, ib = int(np.argmax(a)), int(np.argmax(b))
+            halves = dict(model=label, t0=t0, tM=tM, tEnd=tEnd,
+                          peak1=float(a[ia]), peak2=float(b[ib]),
+                          theta1=float(theta[ia]), theta2=float(theta[ib]),
+                          phi1=float(phi[ia]), phi2=float(phi[ib]),
+                          peakSpread=float(abs(a[ia] - b[ib]) / (0.5 * (a[ia] + b[ib]))),
+                          mapNoise=float(np.sqrt(np.mean((a - b) ** 2)) / np.sqrt(np.mean(whole ** 2))))
+
     impacts = fieldAt(dEnd, IMPACTS)
     impactsWin = windowed(IMPACTS) if impacts is not None else None
     coll = readCollisions(case)
@@ -391,7 +421,8 @@ def main():
                 cpuFlow=cpuF, clockFlow=clockF, cpu=cpu, clock=clock,
                 impacts=float(impacts.sum()) if impacts is not None else None,
                 impactsWindow=float(impactsWin.sum()) if impactsWin is not None else None,
-                collisions=coll, history=history,
+                collisions=coll, history=history, halves=halves,
+                nParticle=float(dictValue(variantFile, "nParticleValue") or 1),
                 models={k: {kk: vv for kk, vv in v.items() if kk not in ("perArea", "massFace")}
                         for k, v in res.items()})
     json.dump(summ, open(os.path.join(case, "summary.json"), "w"), indent=1)
@@ -409,8 +440,8 @@ def writeSummary(s, res, path, rhoW):
              % (os.path.basename(s["case"]), s["SOI"], s["endTime"], s["source"]))
     L.append("| quantity | value | unit |")
     L.append("| --- | --- | --- |")
-    L.append("| parcels injected (1 particle each) / escaped / in domain at end | %s / %s / %s | - |"
-             % (s["parcelsInjected"], s["parcelsEscaped"],
+    L.append("| parcels injected (nParticle %g) / escaped / in domain at end | %s / %s / %s | - |"
+             % (s["nParticle"], s["parcelsInjected"], s["parcelsEscaped"],
                 (s["parcelsInjected"] or 0) - (s["parcelsEscaped"] or 0)))
     L.append("| sand mass injected, whole run | %s | kg |" % fmt(s["sandInjected"]))
     L.append("| normalisation window | %s | - |" % s["window"])
@@ -424,6 +455,9 @@ def writeSummary(s, res, path, rhoW):
         c = s["collisions"]
         L.append("| trajectory collisions since SOI: pair / wall (all walls) | %d / %d | - |"
                  % (c.get("pair", 0), c.get("wall", 0)))
+        if "modelCpu" in c:
+            L.append("| trajectory model's own CPU, sand stage (collisions.dat) | %s | s |"
+                     % fmt(c["modelCpu"], 3))
     L.append("| DPMFoam CPU (ExecutionTime) flow stage / sand stage | %s / %s | s |"
              % (fmt(s["cpuFlow"], 4), fmt(s["cpu"], 4)))
     L.append("| DPMFoam wall clock (ClockTime) flow stage / sand stage | %s / %s | s |"
@@ -448,6 +482,15 @@ def writeSummary(s, res, path, rhoW):
              "(90 deg); phi: around the pipe, 0 = outer wall (extrados), +-180 = inner "
              "wall (intrados), +-90 = sides (+-y). Peak: the face of largest windowed "
              "eroded mass per face area. Depth = mass per area / steel density.\n")
+    h = s.get("halves")
+    if h:
+        L.append("Noise of the erosion map (%s), the window in two halves %g-%g and %g-%g s: "
+                 "peak %s at theta %.1f, phi %.0f and %s at theta %.1f, phi %.0f [kg/m2 per kg]; "
+                 "peak spread |p1 - p2|/mean = %.1f %%; map noise RMS(half 1 - half 2)/RMS(window) "
+                 "= %.2f.\n"
+                 % (h["model"], h["t0"], h["tM"], h["tM"], h["tEnd"], fmt(h["peak1"]), h["theta1"],
+                    h["phi1"], fmt(h["peak2"]), h["theta2"], h["phi2"], 100 * h["peakSpread"],
+                    h["mapNoise"]))
     if s["history"]:
         L.append("Steadiness check (%s erosion per mass of sand injected, per write "
                  "interval; not shifted by the ~0.014 s transit):\n"
@@ -622,6 +665,8 @@ def collect(args):
         open(os.path.join(here, "comparison.md"), "w").write("\n".join(L))
         print("\n".join(L))
         return
+    if args.collect == "parcels":
+        return collectParcels(S, here, el)
     # massLoading
     rows = sorted(S, key=lambda s: (s["variant"], s["loading"]))
     L = ["# elbowErosion: mass-loading study\n",
@@ -680,6 +725,48 @@ def collect(args):
     fig.suptitle("elbowErosion: erosion per mass of sand vs mass loading")
     fig.savefig(os.path.join(here, "massLoading.png"), dpi=110, bbox_inches="tight")
     plt.close(fig)
+
+def collectParcels(S, here, el):
+    """Allrun -parcelStudy: parcels of N particles, and more sand."""
+    L = ["# elbowErosion: parcels of N particles\n",
+         "trajectory model, `parcels equivalentVolume; scaleRestitution true;` (defaults); "
+         "parcels per second = 50000 x sand / N; eroded mass per mass of sand over the "
+         "steady window; peak: face of largest eroded mass per area (Finnie, kg/m2 per kg of "
+         "sand) at theta along the bend, phi around the pipe (0 = outer wall). Noise: the "
+         "window cut in two halves, Finnie peak of each half (spread |p1 - p2|/mean) and "
+         "RMS(half 1 - half 2)/RMS(window) over the faces of elbowWall.%s\n" % el,
+         "| particles per parcel N | sand x | parcels injected | particles injected | mass loading [%] "
+         "| eroded / sand, Finnie [kg/kg] | Oka [kg/kg] | E/CRC [kg/kg] "
+         "| peak Finnie [kg/m2 per kg] at theta, phi | Oka peak at theta | E/CRC peak at theta "
+         "| halves: peaks, spread | map noise | pair / wall collisions since SOI "
+         "| elbowWall impacts (window) | DPMFoam sand stage CPU / wall [s] | model's own CPU [s] |",
+         "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    base = None
+    for s in S:
+        n = s.get("nParticle", 1)
+        if base is None:
+            base = s
+        sand = s["sandRate"] / base["sandRate"] if base["sandRate"] else float("nan")
+        f = s["models"].get("finnie")
+        o = s["models"].get("oka")
+        e = s["models"].get("ecrc")
+        h = s.get("halves") or {}
+        c = s.get("collisions") or {}
+        L.append("| %g | %.3g | %s | %s | %.2f | %s | %s | %s | %s at %.0f, %.0f deg | %.0f deg | %.0f deg "
+                 "| %s / %s, %.0f %% | %.2f | %d / %d | %s | %s / %s | %s |"
+                 % (n, sand, s["parcelsInjected"], fmt(n * (s["parcelsInjected"] or 0)),
+                    100 * s["loading"], fmt(mratio(s, "finnie")), fmt(mratio(s, "oka")),
+                    fmt(mratio(s, "ecrc")), fmt(f["peak"]), f["peakTheta"], f["peakPhi"],
+                    o["peakTheta"], e["peakTheta"],
+                    fmt(h.get("peak1")), fmt(h.get("peak2")), 100 * h.get("peakSpread", float("nan")),
+                    h.get("mapNoise", float("nan")), c.get("pair", 0), c.get("wall", 0),
+                    fmt(s["impactsWindow"]), fmt(s["cpu"], 4), fmt(s["clock"], 4),
+                    fmt(c.get("modelCpu"), 3)))
+    if S:
+        L.append("\nFlow stage (shared, 0-%g s): CPU %s s, wall %s s.\n"
+                 % (S[0]["SOI"], fmt(S[0]["cpuFlow"], 4), fmt(S[0]["clockFlow"], 4)))
+    open(os.path.join(here, "parcels.md"), "w").write("\n".join(L))
+    print("\n".join(L))
 
 
 if __name__ == "__main__":
