@@ -1153,7 +1153,7 @@ Foam::TrajectoryCollision<CloudType>::TrajectoryCollision
         Info<< ", slow knocks left to the next step up to restingOverlap "
             << settings_.restingOverlap << " r";
     }
-    else
+    else if (!automaticRestingSpeed_)
     {
         Info<< "off (restingSpeed 0)";
     }
