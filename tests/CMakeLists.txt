@@ -79,15 +79,16 @@ if(TC_LONG_TESTS)
     set_tests_properties(solver.HopperDischarge PROPERTIES LABELS "long")
 endif()
 
-# The plugin compiled against other OpenFOAM releases (their pruned sources
-# are shipped in foamVersions/; no libraries, so nothing of them runs here).
-# Unpacking, wmake tools and lnInclude trees are cached in the build folder:
-# ~2 min the first time, ~1 min after. ./Alltest -L v2406 runs it alone.
+# The plugin compiled against other OpenFOAM releases, from their pruned
+# sources (OpenFOAM-<version>-src.tar.xz, not in git: in $TC_FOAM_SOURCES or
+# the workplace's ../shared/foam; skipped with a message when absent). No
+# libraries, so nothing of them runs here. Unpacking, wmake tools and
+# lnInclude trees are cached in the build folder: ~2 min the first time,
+# ~1 min after. ./Alltest -L v2406 runs it alone.
 foreach(version v2406)
     add_test(NAME foamVersions.${version}
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foamVersions/compileAgainst.sh
-            ${CMAKE_CURRENT_SOURCE_DIR}/foamVersions/OpenFOAM-${version}-src.tar.xz
             ${version} ${CMAKE_BINARY_DIR}/foamVersions)
     set_tests_properties(foamVersions.${version} PROPERTIES
-        LABELS "foamVersions;${version}" TIMEOUT 1800)
+        LABELS "foamVersions;${version}" TIMEOUT 1800 SKIP_RETURN_CODE 77)
 endforeach()

@@ -3,13 +3,16 @@
 # trajectoryCollision: compile the plugin against another OpenFOAM release
 #
 # Usage
-#     tests/foamVersions/compileAgainst.sh TARBALL VERSION CACHE_DIR
+#     tests/foamVersions/compileAgainst.sh VERSION CACHE_DIR
 #
-#     eg, compileAgainst.sh tests/foamVersions/OpenFOAM-v2406-src.tar.xz \
-#             v2406 build/foamVersions
+#     eg, compileAgainst.sh v2406 build/foamVersions
 #
-#     TARBALL holds an ESI OpenFOAM source tree, pruned to what a lagrangian
-#     plugin compiles against (no libraries; see README.md here).
+#     The sources: OpenFOAM-VERSION-src.tar.xz, an ESI OpenFOAM source tree
+#     pruned to what a lagrangian plugin compiles against (no libraries; see
+#     README.md here), looked for in $TC_FOAM_SOURCES (a folder), then in
+#     the workplace's shared folder next to the repository
+#     (<repo>/../shared/foam). Not found: exit 77 (CTest: skipped), saying
+#     where it looked.
 #     1. Once (cached in CACHE_DIR/OpenFOAM-VERSION, stamp = the tarball's
 #        sha256): unpack it and build its wmake tools; then make the
 #        lnInclude trees still missing among the folders that
@@ -27,12 +30,31 @@
 #------------------------------------------------------------------------------
 set -euo pipefail
 
-[ "$#" = 3 ] || { echo "Usage: $0 TARBALL VERSION CACHE_DIR" 1>&2; exit 2; }
-tarball="$(cd "$(dirname "$1")" && pwd -P)/$(basename "$1")"
-version="$2"                            # eg, v2406
-mkdir -p "$3"
-cache="$(cd "$3" && pwd -P)"
+[ "$#" = 2 ] || { echo "Usage: $0 VERSION CACHE_DIR" 1>&2; exit 2; }
+version="$1"                            # eg, v2406
+mkdir -p "$2"
+cache="$(cd "$2" && pwd -P)"
 projectDir="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd -P)"
+
+# The release's pruned sources
+tarball=""
+searched=()
+for dir in ${TC_FOAM_SOURCES:+"$TC_FOAM_SOURCES"} "$projectDir/../shared/foam"
+do
+    searched+=("$dir")
+    if [ -f "$dir/OpenFOAM-$version-src.tar.xz" ]
+    then
+        tarball="$(cd "$dir" && pwd -P)/OpenFOAM-$version-src.tar.xz"
+        break
+    fi
+done
+if [ -z "$tarball" ]
+then
+    echo "SKIPPED: no OpenFOAM-$version-src.tar.xz in ${searched[*]}" \
+        "(set TC_FOAM_SOURCES to the folder that holds it)"
+    exit 77
+fi
+echo "==> Sources: $tarball"
 maxWarnings="${TC_MAX_WARNINGS:-0}"
 
 foamDir="$cache/OpenFOAM-$version"
@@ -42,7 +64,6 @@ api="${version#v}"
 
 fail() { echo "FAIL: $*" 1>&2; echo "      log: $log" 1>&2; exit 1; }
 
-[ -f "$tarball" ] || fail "no tarball $tarball"
 [[ "$api" =~ ^[0-9]{4}$ ]] || fail "VERSION must be vYYMM (got '$version')"
 
 # Folders whose lnInclude trees the plugin needs: LIB_SRC folders named in
