@@ -10,9 +10,10 @@
 #     The sources: OpenFOAM-VERSION-src.tar.xz, an ESI OpenFOAM source tree
 #     pruned to what a lagrangian plugin compiles against (no libraries; see
 #     README.md here), looked for in $TC_FOAM_SOURCES (a folder), then in
-#     the workplace's shared folder next to the repository
-#     (<repo>/../shared/foam). Not found: exit 77 (CTest: skipped), saying
-#     where it looked.
+#     the workplace's shared folder (next to the repository,
+#     <repo>/../shared/foam, or /work/shared/foam, where a clone elsewhere
+#     on the development machine finds it). Not found: exit 77 (CTest:
+#     skipped), saying where it looked.
 #     1. Once (cached in CACHE_DIR/OpenFOAM-VERSION, stamp = the tarball's
 #        sha256): unpack it and build its wmake tools; then make the
 #        lnInclude trees still missing among the folders that
@@ -39,7 +40,8 @@ projectDir="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd -P)"
 # The release's pruned sources
 tarball=""
 searched=()
-for dir in ${TC_FOAM_SOURCES:+"$TC_FOAM_SOURCES"} "$projectDir/../shared/foam"
+for dir in ${TC_FOAM_SOURCES:+"$TC_FOAM_SOURCES"} "$projectDir/../shared/foam" \
+    /work/shared/foam
 do
     searched+=("$dir")
     if [ -f "$dir/OpenFOAM-$version-src.tar.xz" ]
