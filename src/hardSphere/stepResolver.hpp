@@ -863,7 +863,8 @@ public:
         {
             const WallFace& face = faces_[f];
             // the distance to the polygon is at least that to its plane
-            if (!inside && std::abs((x - face.centre).dot(face.normal)) < limit)
+            // (less a warped face's warp)
+            if (!inside && std::abs((x - face.centre).dot(face.normal)) < limit + face.warp)
             {
                 inside = distanceToFace(face, x) < limit;
             }
