@@ -535,19 +535,19 @@ private:
         return e.partner >= 0 && states_[e.partner].count != e.partnerCount;
     }
 
-    //- The restitution of an event at time t, after the TC rule.
-    double restitution(double e, double t, const State& a, const State* b)
+    //- The restitution of an event at time t, after the TC rule; elastic
+    //  says whether the rule applied (counted once the collision happens)
+    double restitution
+    (
+        double e, double t, const State& a, const State* b, bool& elastic
+    ) const
     {
         const double tc = settings_->contactDuration;
         const bool recent =
             (a.lastCollision >= 0 && t - a.lastCollision < tc)
          || (b && b->lastCollision >= 0 && t - b->lastCollision < tc);
-        if (recent && e < 1)
-        {
-            ++stats_.elasticByTC;
-            return 1.0;
-        }
-        return e;
+        elastic = recent && e < 1;
+        return elastic ? 1.0 : e;
     }
 
     //- Restitution of a contact found overlapping by depth at approach
@@ -557,19 +557,27 @@ private:
     //  <= 0: every contact predicted within the step) keep e exactly. This
     //  removes overlaps that gravity or the fluid create during the track
     //  without moving any parcel.
-    double overlapRestitution(double e, double depth, double approach)
+    //  biased says whether it raised e (counted once the collision happens).
+    double overlapRestitution
+    (
+        double e, double depth, double approach, bool& biased
+    ) const
     {
+        biased = false;
         if (!(depth > 0) || !(approach > 0))
         {
             return e;
         }
         const double clearing = depth/(approach*dt_);
-        if (clearing > e)
-        {
-            ++stats_.overlapBias;
-            return std::min(1.0, clearing);
-        }
-        return e;
+        biased = clearing > e;
+        return biased ? std::min(1.0, clearing) : e;
+    }
+
+    //- Count the rules that shaped a collision that happened
+    void countRules(bool elastic, bool biased)
+    {
+        stats_.elasticByTC += elastic;
+        stats_.overlapBias += biased;
     }
 
     void finishEvent(State& s, double t)
@@ -611,12 +619,14 @@ private:
                     b.wallRadius, b.sphere.radius, b.sphere.mass, b.particles
                 );
             }
-            law.restitution = restitution(law.restitution, e.time, a, &b);
+            bool elastic, biased;
+            law.restitution = restitution(law.restitution, e.time, a, &b, elastic);
             law.restitution = overlapRestitution
             (
                 law.restitution,
                 a.sphere.radius + b.sphere.radius - distance,
-                (d/distance).dot(a.sphere.velocity - b.sphere.velocity)
+                (d/distance).dot(a.sphere.velocity - b.sphere.velocity),
+                biased
             );
             const double before = kineticEnergy(a.sphere) + kineticEnergy(b.sphere);
             const Regime regime =
@@ -625,6 +635,7 @@ private:
             {
                 return false;
             }
+            countRules(elastic, biased);
             stats_.energyDissipated +=
                 before - kineticEnergy(a.sphere) - kineticEnergy(b.sphere);
             ++stats_.pairCollisions;
@@ -642,12 +653,14 @@ private:
             const WallFace& face = faces_[f];
             advance(a, e.time);
             ContactLaw law = settings_->wallLaws.at(face.law);
-            law.restitution = restitution(law.restitution, e.time, a, nullptr);
+            bool elastic, biased;
+            law.restitution = restitution(law.restitution, e.time, a, nullptr, elastic);
             law.restitution = overlapRestitution
             (
                 law.restitution,
                 a.wallRadius - distanceToFace(face, a.position),
-                e.normal.dot(a.sphere.velocity - face.velocity)
+                e.normal.dot(a.sphere.velocity - face.velocity),
+                biased
             );
             const Vector impactVelocity = a.sphere.velocity - face.velocity;
             // A parcel's wall impact is that of its particles: their radius
@@ -662,6 +675,7 @@ private:
             {
                 return false;
             }
+            countRules(elastic, biased);
             a.sphere.velocity = particle.velocity;
             a.sphere.angularVelocity = particle.angularVelocity;
             stats_.energyDissipated += before - kineticEnergy(particle);
