@@ -250,6 +250,33 @@ inline void touchCorner
     }
 }
 
+//- The point of the segment ab nearest to x
+inline Vector closestOnSegment(const Vector& a, const Vector& b, const Vector& x)
+{
+    const Vector ab = b - a;
+    return a + std::clamp((x - a).dot(ab)/ab.squaredNorm(), 0.0, 1.0)*ab;
+}
+
+//- The nearest to x of the points considered (the first of equals)
+struct NearestPoint
+{
+    Vector x;
+    Vector point;
+    double distance = std::numeric_limits<double>::max();
+
+    NearestPoint(const Vector& x, const Vector& start) : x(x), point(start) {}
+
+    void consider(const Vector& p)
+    {
+        const double d = (x - p).norm();
+        if (d < distance)
+        {
+            distance = d;
+            point = p;
+        }
+    }
+};
+
 //- Unit normal of a face triangle, on the domain side
 inline Vector triangleNormal(const WallFace& face, const std::array<int, 3>& t)
 {
@@ -304,38 +331,26 @@ inline std::optional<WallTouch> triangulatedContact
 //- The point of a split face nearest to x: the nearest over its triangles.
 inline Vector closestPointOnTriangles(const WallFace& face, const Vector& x)
 {
-    Vector best = face.points.front();
-    double bestDistance = std::numeric_limits<double>::max();
+    NearestPoint nearest(x, face.points.front());
     for (const auto& t : face.triangles)
     {
         const Vector& a = face.points[t[0]];
         const Vector& b = face.points[t[1]];
         const Vector& c = face.points[t[2]];
         const Vector n = triangleNormal(face, t);
-        Vector p = x - (x - a).dot(n)*n;
-        if (!insideTriangle(a, b, c, p, n, 0))
+        const Vector foot = x - (x - a).dot(n)*n;
+        if (insideTriangle(a, b, c, foot, n, 0))
         {
-            // nearest point of the triangle's edges
-            double edgeDistance = std::numeric_limits<double>::max();
-            for (const auto& [e0, e1] : {std::pair{&a, &b}, {&b, &c}, {&c, &a}})
-            {
-                const Vector ab = *e1 - *e0;
-                const double l = std::clamp((x - *e0).dot(ab)/ab.squaredNorm(), 0.0, 1.0);
-                const Vector q = *e0 + l*ab;
-                if ((x - q).norm() < edgeDistance)
-                {
-                    edgeDistance = (x - q).norm();
-                    p = q;
-                }
-            }
+            nearest.consider(foot);
         }
-        if ((x - p).norm() < bestDistance)
+        else
         {
-            bestDistance = (x - p).norm();
-            best = p;
+            nearest.consider(closestOnSegment(a, b, x));
+            nearest.consider(closestOnSegment(b, c, x));
+            nearest.consider(closestOnSegment(c, a, x));
         }
     }
-    return best;
+    return nearest.point;
 }
 
 } // namespace detail
@@ -416,24 +431,16 @@ inline Vector closestPointOnFace(const WallFace& face, const Vector& x)
     {
         return foot;
     }
-    Vector best = face.points.front();
-    double bestDistance = std::numeric_limits<double>::max();
+    detail::NearestPoint nearest(x, face.points.front());
     const std::size_t n = face.points.size();
     for (std::size_t k = 0; k < n; ++k)
     {
-        const Vector& a = face.points[k];
-        const Vector ab = face.points[(k + 1) % n] - a;
-        const double along =
-            std::clamp((x - a).dot(ab)/ab.squaredNorm(), 0.0, 1.0);
-        const Vector p = a + along*ab;
-        const double distance = (x - p).norm();
-        if (distance < bestDistance)
-        {
-            bestDistance = distance;
-            best = p;
-        }
+        nearest.consider
+        (
+            detail::closestOnSegment(face.points[k], face.points[(k + 1) % n], x)
+        );
     }
-    return best;
+    return nearest.point;
 }
 
 //- Distance from point x to the face polygon (interior, edges, corners).
