@@ -30,7 +30,16 @@ struct Event
     Vector normal;   // walls only
     int image;       // pairs: index of the partner's periodic image
 
-    bool operator>(const Event& other) const { return time > other.time; }
+    //- Later; events at the same time in the order of their bodies (the
+    //  resolver's bodies in the order of their identities: the order of
+    //  simultaneous events is that of the identities, whatever the order
+    //  the bodies came in)
+    bool operator>(const Event& other) const
+    {
+        if (time != other.time) return time > other.time;
+        if (body != other.body) return body > other.body;
+        return partner > other.partner;
+    }
 };
 
 class EventQueue

@@ -19,14 +19,36 @@ namespace hardSphere {
 class EventResolution
 {
     StepScene& scene_;
-    StepStatistics& stats_;
+    StepStatistics& allStats_;
     std::vector<WallImpact>*& impacts_;
+    StepStatistics uncounted_;
+    StepStatistics* stats_ = &allStats_;   //!< where this event counts
+
+    //- An event counts where the body of the smaller identity among its
+    //  bodies is counted (StepScene::counted)
+    void countFor(int i, int j = -1)
+    {
+        int owner = i;
+        if (j >= 0 && scene_.states[j].id < scene_.states[i].id) owner = j;
+        stats_ = scene_.counts(owner) ? &allStats_ : &uncounted_;
+    }
 
     //- Count the rules that shaped a collision that happened
     void countRules(bool elastic, bool biased)
     {
-        stats_.elasticByTC += elastic;
-        stats_.overlapBias += biased;
+        stats_->elasticByTC += elastic;
+        stats_->overlapBias += biased;
+    }
+
+    //- The body's history: the event and its state after it
+    void record(int i, int j, double t, const BodyId& partner, int image)
+    {
+        if (!scene_.history) return;
+        const BodyState& s = scene_.states[i];
+        scene_.history->push_back
+        (
+            {i, j, t, partner, image, s.sphere.velocity, s.sphere.angularVelocity}
+        );
     }
 
     //- What the collision rules make of a contact at time t approaching at
@@ -66,7 +88,7 @@ class EventResolution
         s.lastCollision = t;
         ++s.count;
         ++s.events;
-        stats_.maxEventsOfOneBody = std::max(stats_.maxEventsOfOneBody, s.events);
+        stats_->maxEventsOfOneBody = std::max(stats_->maxEventsOfOneBody, s.events);
     }
 
     //- A pair collision; false when dropped (cap) or separating
@@ -75,9 +97,10 @@ class EventResolution
         BodyState& a = scene_.states[e.body];
         const int cap = scene_.settings->maxEventsPerBody;
         BodyState& b = scene_.states[e.partner];
+        countFor(e.body, e.partner);
         if (a.events >= cap || b.events >= cap)
         {
-            ++stats_.cappedEvents;
+            ++stats_->cappedEvents;
             return false;
         }
         advance(a, e.time);
@@ -120,14 +143,14 @@ class EventResolution
         if (collided)
         {
             countRules(elastic, biased);
-            stats_.energyDissipated +=
+            stats_->energyDissipated +=
                 before - kineticEnergy(a.sphere) - kineticEnergy(b.sphere);
-            ++stats_.pairCollisions;
+            ++stats_->pairCollisions;
         }
         if (settles)
         {
             rules::settlePair(a, b);
-            ++stats_.settled;
+            ++stats_->settled;
         }
         else
         {
@@ -136,6 +159,8 @@ class EventResolution
         }
         finishEvent(a, e.time);
         finishEvent(b, e.time);
+        record(e.body, e.partner, e.time, b.id, e.image);
+        record(e.partner, e.body, e.time, a.id, scene_.inverseImage(e.image));
         return true;
     }
 
@@ -144,9 +169,10 @@ class EventResolution
     {
         BodyState& a = scene_.states[e.body];
         const int cap = scene_.settings->maxEventsPerBody;
+        countFor(e.body);
         if (a.events >= cap)
         {
-            ++stats_.cappedEvents;
+            ++stats_->cappedEvents;
             return false;
         }
         const int f = -e.partner - 1;
@@ -181,9 +207,9 @@ class EventResolution
             countRules(elastic, biased);
             a.sphere.velocity = particle.velocity;
             a.sphere.angularVelocity = particle.angularVelocity;
-            stats_.energyDissipated += before - kineticEnergy(particle);
-            ++stats_.wallCollisions;
-            if (impacts_)
+            stats_->energyDissipated += before - kineticEnergy(particle);
+            ++stats_->wallCollisions;
+            if (impacts_ && scene_.counts(e.body))
             {
                 impacts_->push_back({e.body, f, e.time, impactVelocity, e.normal});
             }
@@ -191,13 +217,14 @@ class EventResolution
         if (settles)
         {
             rules::settleOnWall(a, e.normal, face.velocity);
-            ++stats_.settled;
+            ++stats_->settled;
         }
         else
         {
             rules::unsettle(a);
         }
         finishEvent(a, e.time);
+        record(e.body, -1, e.time, {HistoryEntry::wallOrigin, face.id}, 0);
         return true;
     }
 
@@ -209,7 +236,7 @@ public:
         std::vector<WallImpact>*& impacts
     )
     :
-        scene_(scene), stats_(stats), impacts_(impacts)
+        scene_(scene), allStats_(stats), impacts_(impacts)
     {}
 
     //- Resolve one event; false when it was dropped by the cap (or found

@@ -253,6 +253,16 @@ public:
         return scene_.insideWall(x, r, tolerance);
     }
 
+    //- A resolver that holds copies of other resolvers' bodies (a halo):
+    //  count only the events of the counted bodies (counted[i] != 0; null:
+    //  all), and record the history of every body in history (null: none;
+    //  cleared by each step). Both stay until changed.
+    void observe(const std::vector<char>* counted, std::vector<HistoryEntry>* history)
+    {
+        scene_.counted = counted;
+        scene_.history = history;
+    }
+
     //- Resolve the collisions of one step of length dt (the start of the
     //  step shared with other resolvers when share is given, see Share).
     StepStatistics resolve
@@ -271,6 +281,11 @@ public:
         scene_.restingFloor = rules::restingPrecision*settings.restingSpeed;
         impacts_ = impacts;
         stats_ = StepStatistics();
+        if (scene_.history) scene_.history->clear();
+        if (scene_.counted && scene_.counted->size() != bodies.size())
+        {
+            throw InputError("counted bodies: one flag per body needed");
+        }
         queue_.reset(settings.ordered);
         start(bodies);
 
@@ -285,7 +300,8 @@ public:
             for (int i = first; i < last; ++i)
             {
                 const BodyState& s = scene_.states[i];
-                stats_.wallOverlaps += scene_.insideWall(s.position, s.wallRadius, 1e-6);
+                stats_.wallOverlaps +=
+                    scene_.counts(i) && scene_.insideWall(s.position, s.wallRadius, 1e-6);
             }
         }
 

@@ -32,6 +32,16 @@ struct StepScene
     double dt = 0;
     const StepSettings* settings = nullptr;
 
+    //- The bodies whose events are counted (the statistics, the wall
+    //  impacts; an event counts for the body of the smaller identity
+    //  among its bodies): all when null. A resolver that holds copies of
+    //  other resolvers' bodies counts only its own.
+    const std::vector<char>* counted = nullptr;
+    bool counts(int i) const { return !counted || (*counted)[i]; }
+
+    //- Where the events that happen are recorded (null: not recorded)
+    std::vector<HistoryEntry>* history = nullptr;
+
     //- Collisions slower than this are not predicted (restingPrecision of
     //  the resting speed)
     double restingFloor = 0;
@@ -50,6 +60,7 @@ struct StepScene
         std::vector<Box> boxes(faces.size());
         for (std::size_t f = 0; f < faces.size(); ++f)
         {
+            if (faces[f].id < 0) faces[f].id = f;
             requireUnit(faces[f].normal, "wall face normal");
             for (const Vector& p : faces[f].points) boxes[f].include(p);
             size += (boxes[f].upper - boxes[f].lower).norm();
@@ -93,6 +104,16 @@ struct StepScene
                 shifts.push_back(shifts[k] - T);
             }
         }
+    }
+
+    //- The image k' of a body seen from its partner's image k: shift -shift_k
+    int inverseImage(int k) const
+    {
+        for (int m = 0; m < int(shifts.size()); ++m)
+        {
+            if (shifts[m] == -shifts[k]) return m;
+        }
+        return k;
     }
 
     static bool overlaps(const Box& a, const Box& b)

@@ -116,6 +116,26 @@ struct WallImpact
     Vector normal;            //!< from the body's centre to the wall
 };
 
+//- One event of a body's history in the step (a pair collision or a wall
+//  impact that happened), with its state after it. Two resolvers that hold
+//  the same body (its owner, and another that holds a copy of it) agree on
+//  its path in the step when they agree on its history.
+struct HistoryEntry
+{
+    int body = -1;                  //!< index among the resolver's bodies
+    int partnerBody = -1;           //!< the partner's index there (walls: -1)
+    double time = 0;
+    BodyId partner;                 //!< the pair partner; a wall face f:
+                                    //   {wallOrigin, f}
+    int image = 0;                  //!< partner's periodic image (pairs)
+    Vector velocity = Vector::Zero();          //!< after the event
+    Vector angularVelocity = Vector::Zero();
+
+    //- The origin of a wall face's identity
+    static constexpr std::int64_t wallOrigin = -2;
+    bool wall() const { return partner.origin == wallOrigin; }
+};
+
 //- Counts of one step.
 struct StepStatistics
 {

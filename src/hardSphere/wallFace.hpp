@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace hardSphere {
@@ -22,6 +23,9 @@ struct WallFace
     Vector normal = Vector::UnitZ();   //!< unit, pointing into the domain
     Vector velocity = Vector::Zero();  //!< wall surface velocity
     int law = 0;                       //!< index of its ContactLaw
+    std::int64_t id = -1;              //!< identity (the same in every
+                                       //   resolver that holds the face);
+                                       //   -1: its index
 
     //- Triangles (point indices, counter-clockwise seen from the domain) of
     //  a non-convex or warped face; empty for a convex planar face
