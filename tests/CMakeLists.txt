@@ -16,6 +16,7 @@ add_executable(hardSphereTests
     unit/parcelsTest.cpp
     unit/ballisticTest.cpp
     unit/warmStartTest.cpp
+    unit/eventCountsTest.cpp
 )
 target_link_libraries(hardSphereTests PRIVATE hardSphere hardSphereReferenceSolver
     GTest::gtest_main Threads::Threads)
