@@ -17,6 +17,7 @@ add_executable(hardSphereTests
     unit/ballisticTest.cpp
     unit/warmStartTest.cpp
     unit/haloCheckTest.cpp
+    unit/eventCountsTest.cpp
 )
 target_link_libraries(hardSphereTests PRIVATE hardSphere hardSphereReferenceSolver
     GTest::gtest_main Threads::Threads)
