@@ -328,22 +328,43 @@ class TrajectoryCollision
         //  they first appear or widen
         void reportParcels(scalar minScale, scalar maxScale) const;
 
-        //- Resolve the step of bodies_ (this processor's: n from myStart)
-        //  into outcomes_, impacts_; return the step's counts
+        //- Resolve the step of bodies_ into outcomes_, impacts_ (the
+        //  start of the step shared by the processors when share is
+        //  given); return the step's counts
         hardSphere::StepStatistics resolve
         (
             const scalar dt,
-            const label myStart,
-            const label n
+            const hardSphere::StepResolver::Share* share
+        ) const;
+
+        //- Every processor resolves every parcel (packed: this processor's,
+        //  consumed; bodyOf: each one's index in bodies_)
+        hardSphere::StepStatistics resolveReplicated
+        (
+            const scalar dt,
+            trajectoryCollisionDetail::packedRecords& packed,
+            labelList& bodyOf
+        ) const;
+
+        //- This processor resolves its own parcels with copies of those
+        //  within reach (haloExchange.H); false when the check rejects
+        //  the step (then nothing is changed but figures)
+        bool resolveHalo
+        (
+            const scalar dt,
+            const trajectoryCollisionDetail::packedRecords& packed,
+            labelList& bodyOf,
+            hardSphere::StepStatistics& stats,
+            parallelFigures& figures
         ) const;
 
         //- Set U, f and angularMomentum of the local parcels from their
-        //  outcomes (from myStart)
+        //  outcomes (parcel k's: outcomes_[bodyOf[k]])
         void handBack
         (
             const std::vector<parcelType*>& local,
             const vectorField& a,
-            const label myStart,
+            const labelList& bodyOf,
             const scalar dt
         ) const;
 
@@ -398,6 +419,7 @@ public:
 
 #ifdef NoRepository
     #include "TrajectoryCollision.C"
+    #include "TrajectoryCollisionStep.C"
 #endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

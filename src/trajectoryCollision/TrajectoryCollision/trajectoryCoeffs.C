@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "trajectoryCoeffs.H"
+#include "Pstream.H"
 #include "trajectoryWallFaces.H"
 #include "dictionaryChecks.H"
 #include <limits>
@@ -22,7 +23,8 @@ Foam::trajectoryCoeffs::trajectoryCoeffs
     wallPatches(),
     wallLawNames(),
     sortInterval(10),
-    equivalentVolume(true)
+    equivalentVolume(true),
+    halo(true)
 {
     using namespace trajectoryCollisionDetail;
 
@@ -34,7 +36,7 @@ Foam::trajectoryCoeffs::trajectoryCoeffs
             "e", "mu", "beta0", "walls", "rotation", "ordered",
             "maxEventsPerParcel", "contactDuration", "restingSpeed",
             "restingOverlap", "sortInterval", "erosion", "parcels",
-            "scaleRestitution"
+            "scaleRestitution", "parallel"
         }),
         context
     );
@@ -43,6 +45,16 @@ Foam::trajectoryCoeffs::trajectoryCoeffs
     settings.pairLaw = readLaw(dict, context);
     settings.rotation = dict.lookupOrDefault<bool>("rotation", true);
     settings.ordered = dict.lookupOrDefault<bool>("ordered", true);
+    const word parallel = dict.lookupOrDefault<word>("parallel", "halo");
+    if (parallel != "halo" && parallel != "replicated")
+    {
+        FatalIOErrorInFunction(dict)
+            << "Unknown parallel '" << parallel << "' in " << context << nl
+            << "    Allowed: halo (each processor resolves its parcels with"
+            << " copies of those within reach; default) or replicated (every"
+            << " processor resolves every parcel)" << exit(FatalIOError);
+    }
+    halo = parallel == "halo";
     readGuards(dict, context);
     readWalls(dict, context, patches);
 }
@@ -130,6 +142,15 @@ void Foam::trajectoryCoeffs::log
     Info<< nl;
     Info<< "    trajectory parcels: " << parcelTreatment().c_str() << nl;
     logResting(gravity);
+    if (Pstream::parRun())
+    {
+        Info<< "    trajectory parallel: "
+            << (halo ? "halo (each processor resolves its own parcels with"
+                       " copies of those within reach, checked against their"
+                       " owners; replicated in a step the check rejects)"
+                     : "replicated (every processor resolves every parcel)")
+            << nl;
+    }
     Info<< "    trajectory cloud order: ";
     if (sortInterval > 0)
     {

@@ -62,6 +62,11 @@ public:
         //  volume (true), or as one particle (false)
         bool equivalentVolume;
 
+        //- Decomposed runs: each processor resolves its own parcels with
+        //  copies of those within reach (parallel halo), or every parcel
+        //  (parallel replicated)
+        bool halo;
+
 
     // Constructors
 

@@ -26,7 +26,8 @@ Foam::trajectoryReport::trajectoryReport
 std::vector<Foam::trajectoryReport::column> Foam::trajectoryReport::columns
 (
     const hardSphere::StepStatistics& s,
-    const scalar cpu
+    const scalar cpu,
+    const parallelFigures& p
 ) const
 {
     const hardSphere::StepStatistics& t = totals_;
@@ -53,7 +54,15 @@ std::vector<Foam::trajectoryReport::column> Foam::trajectoryReport::columns
         count("sweeps", s.restingSweeps),
         value("cpu", cpu),
         count("redone", s.restingRedone),
-        count("unsolved", s.restingUnsolved)
+        count("unsolved", s.restingUnsolved),
+        value("cpuMax", p.parallel ? p.cpuMax : cpu),
+        count("replicated", p.parallel && !p.halo),
+        count("copies", p.copies),
+        count("copiesMax", p.copiesMax),
+        count("ownMin", p.ownMin),
+        count("ownMax", p.ownMax),
+        count("bytesMax", p.bytesMax),
+        count("tainted", p.tainted)
     };
 }
 
@@ -63,7 +72,8 @@ void Foam::trajectoryReport::logLine
     const hardSphere::StepStatistics& s,
     const scalar cpu,
     const bool resting,
-    const bool gravity
+    const bool gravity,
+    const parallelFigures& p
 ) const
 {
     Info<< "    trajectory: pair " << s.pairCollisions
@@ -85,6 +95,13 @@ void Foam::trajectoryReport::logLine
     if (gravity)
     {
         Info<< ", settled " << s.settled;
+    }
+    if (p.parallel)
+    {
+        Info<< ", cpu max " << 1e3*p.cpuMax << " ms, "
+            << (p.halo ? "halo" : "replicated")
+            << " (copies " << p.copies << ", most " << p.copiesMax
+            << ", tainted " << p.tainted << ')';
     }
     Info<< nl;
 }
@@ -130,6 +147,14 @@ void Foam::trajectoryReport::openFile(const std::vector<column>& cols)
         << "# redone, unsolved: resting solutions the energy guard redid by"
         << " plain Gauss-Seidel, or left to the collisions (kinetic energy"
         << " would have risen)" << nl
+        << "# decomposed runs: cpuMax: the most CPU time of one processor"
+        << " [s]; replicated: 1 when every processor resolved every parcel"
+        << " (the halo check rejected the step, or parallel replicated);"
+        << nl
+        << "# copies: copies of other processors' parcels held (all"
+        << " processors; copiesMax: most on one); ownMin, ownMax: own parcels"
+        << " of one processor; bytesMax: most bytes one processor sent;"
+        << " tainted: own parcels the halo check found tainted" << nl
         << "#";
     for (const column& c : cols)
     {
@@ -146,17 +171,18 @@ void Foam::trajectoryReport::write
     const hardSphere::StepStatistics& step,
     const scalar cpu,
     const bool resting,
-    const bool gravity
+    const bool gravity,
+    const parallelFigures& parallel
 )
 {
     totals_ += step;
-    logLine(step, cpu, resting, gravity);
+    logLine(step, cpu, resting, gravity, parallel);
 
     if (!Pstream::master())
     {
         return;
     }
-    const std::vector<column> cols(columns(step, cpu));
+    const std::vector<column> cols(columns(step, cpu, parallel));
     if (!filePtr_.valid())
     {
         openFile(cols);

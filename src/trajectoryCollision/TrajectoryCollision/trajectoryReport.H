@@ -32,6 +32,22 @@ SourceFiles
 namespace Foam
 {
 
+//- A decomposed step's figures (all over the processors)
+struct parallelFigures
+{
+    bool parallel = false;   //!< a decomposed run
+    bool halo = false;       //!< resolved with copies (false: replicated)
+    label copies = 0;        //!< copies held, summed over processors
+    label copiesMax = 0;     //!< most copies on one processor
+    label ownMin = 0;        //!< fewest own parcels on one processor
+    label ownMax = 0;        //!< most own parcels on one processor
+    label bytesMax = 0;      //!< most bytes one processor sent (copies and
+                             //   their histories)
+    label tainted = 0;       //!< own parcels the check found tainted
+    scalar cpuMax = 0;       //!< the model's CPU time, most of one processor
+};
+
+
 /*---------------------------------------------------------------------------*\
                       Class trajectoryReport Declaration
 \*---------------------------------------------------------------------------*/
@@ -68,7 +84,8 @@ class trajectoryReport
         std::vector<column> columns
         (
             const hardSphere::StepStatistics& step,
-            const scalar cpu
+            const scalar cpu,
+            const parallelFigures& parallel
         ) const;
 
         //- Log the step's line
@@ -77,7 +94,8 @@ class trajectoryReport
             const hardSphere::StepStatistics& step,
             const scalar cpu,
             const bool resting,
-            const bool gravity
+            const bool gravity,
+            const parallelFigures& parallel
         ) const;
 
         //- Open collisions.dat on the master and write its header
@@ -102,13 +120,15 @@ public:
 
         //- Add the step to the totals, log its line (resting contacts and
         //  settled parcels when switched on) and write its row; cpu: the
-        //  model's CPU time in the step [s]
+        //  model's CPU time in the step [s] (this processor's); parallel:
+        //  the decomposed step's figures
         void write
         (
             const hardSphere::StepStatistics& step,
             const scalar cpu,
             const bool resting,
-            const bool gravity
+            const bool gravity,
+            const parallelFigures& parallel
         );
 };
 

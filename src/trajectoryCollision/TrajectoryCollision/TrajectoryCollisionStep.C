@@ -1,0 +1,285 @@
+/*---------------------------------------------------------------------------*\
+  trajectoryCollision: hard-sphere collisions for OpenFOAM's lagrangian
+  library (v1912). See TrajectoryCollision.H.
+
+Description
+    The model's step: pack the parcels, resolve their collisions (on this
+    processor with copies of its neighbours' parcels, or replicated on
+    every processor), hand the outcome back to the parcels.
+
+\*---------------------------------------------------------------------------*/
+
+#include "TrajectoryCollision.H"
+#include "haloExchange.H"
+#include "cloudOrder.H"
+#include "foamEigen.H"
+#include "Pstream.H"
+
+#include <ctime>
+#include <numeric>
+
+// * * * * * * * * * * * * * * * Local helpers  * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace trajectoryCollisionDetail
+{
+
+//- CPU time of the calling thread [s]
+inline scalar threadCpuTime()
+{
+    timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec + 1e-9*t.tv_nsec;
+}
+
+} // End namespace trajectoryCollisionDetail
+} // End namespace Foam
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class CloudType>
+::hardSphere::StepStatistics Foam::TrajectoryCollision<CloudType>::resolve
+(
+    const scalar dt,
+    const hardSphere::StepResolver::Share* share
+) const
+{
+    const bool erosion = erosion_->active();
+    try
+    {
+        impacts_.clear();
+        return resolver_.resolve
+        (
+            bodies_, dt, settings_, outcomes_,
+            erosion ? &impacts_ : nullptr, share
+        );
+    }
+    catch (const hardSphere::InputError& err)
+    {
+        FatalErrorInFunction
+            << "trajectory collision model: " << err.what()
+            << exit(FatalError);
+    }
+    return hardSphere::StepStatistics();
+}
+
+
+template<class CloudType>
+::hardSphere::StepStatistics
+Foam::TrajectoryCollision<CloudType>::resolveReplicated
+(
+    const scalar dt,
+    trajectoryCollisionDetail::packedRecords& packed,
+    labelList& bodyOf
+) const
+{
+    using namespace trajectoryCollisionDetail;
+
+    // Every processor's parcels, in the order of their identities
+    const label nMine = nRecords<packedParcel>(packed);
+    const label myStart = gatherBodies(packed, bodies_);
+    const label n = bodies_.size();
+    std::vector<label> order(n);
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [this](label i, label j)
+    {
+        return bodies_[i].id < bodies_[j].id;
+    });
+    std::vector<hardSphere::Body> sorted(n);
+    labelList position(n);
+    for (label k = 0; k < n; ++k)
+    {
+        sorted[k] = bodies_[order[k]];
+        position[order[k]] = k;
+    }
+    bodies_.swap(sorted);
+    bodyOf.setSize(nMine);
+    forAll(bodyOf, k)
+    {
+        bodyOf[k] = position[myStart + k];
+    }
+
+    // In parallel, each processor predicts the first contacts of its slice
+    // of the bodies, and the predictions are exchanged
+    hardSphere::StepResolver::Share share;
+    share.first = label(n*Pstream::myProcNo()/Pstream::nProcs());
+    share.last = label(n*(Pstream::myProcNo() + 1)/Pstream::nProcs());
+    share.exchange = exchangePredictions;
+    resolver_.observe(nullptr, nullptr);
+    return resolve(dt, Pstream::parRun() ? &share : nullptr);
+}
+
+
+template<class CloudType>
+bool Foam::TrajectoryCollision<CloudType>::resolveHalo
+(
+    const scalar dt,
+    const trajectoryCollisionDetail::packedRecords& packed,
+    labelList& bodyOf,
+    hardSphere::StepStatistics& stats,
+    parallelFigures& figures
+) const
+{
+    using namespace trajectoryCollisionDetail;
+
+    haloStep h;
+    buildHalo(packed, settings_.periodicShifts, dt, h);
+    bodies_ = h.bodies;
+
+    // The resting impulses carried to the next step, as they were, for a
+    // step the check rejects
+    const hardSphere::WarmStartCache carried(resolver_.carried());
+    std::vector<hardSphere::HistoryEntry> log;
+    resolver_.observe(&h.own, &log);
+    stats = resolve(dt, nullptr);
+    resolver_.observe(nullptr, nullptr);
+
+    label tainted = 0;
+    bool holds = haloHolds(h, log, dt, tainted);
+
+    // Resting contacts are solved together, network by network across
+    // processors only by the replicated step
+    label resting = stats.restingContacts;
+    reduce(resting, sumOp<label>());
+    holds = holds && resting == 0;
+
+    figures.copies = h.copies;
+    figures.copiesMax = h.copies;
+    figures.bytesMax = h.bytesSent;
+    figures.tainted = tainted;
+    reduce(figures.copies, sumOp<label>());
+    reduce(figures.copiesMax, maxOp<label>());
+    reduce(figures.bytesMax, maxOp<label>());
+    reduce(figures.tainted, sumOp<label>());
+    if (!holds)
+    {
+        resolver_.carried() = carried;
+        return false;
+    }
+    sumOverProcessors(stats);
+    bodyOf.setSize(nRecords<packedParcel>(packed));
+    for (std::size_t i = 0; i < h.own.size(); ++i)
+    {
+        if (h.own[i])
+        {
+            bodyOf[h.packedIndex[i]] = i;
+        }
+    }
+    return true;
+}
+
+
+template<class CloudType>
+void Foam::TrajectoryCollision<CloudType>::handBack
+(
+    const std::vector<parcelType*>& local,
+    const vectorField& a,
+    const labelList& bodyOf,
+    const scalar dt
+) const
+{
+    using trajectoryCollisionDetail::toFoam;
+
+    // The track moves a parcel by dt (U + f dt/2m) and ends it at U + f dt/m
+    // (plus what the fluid forces add; gravity is the model's, through f).
+    // Every parcel is tracked over the whole step (the colliding cloud's
+    // moves reset the step fractions, also of parcels injected in the
+    // step). A free parcel: f = m a, its exact parabola. One the step
+    // changed, with displacement D and final velocity v:
+    //   f = 2 m (v - D/dt)/dt,  U = 2 D/dt - v
+    forAll(a, k)
+    {
+        const hardSphere::BodyOutcome& out = outcomes_[bodyOf[k]];
+        parcelType& p = *local[k];
+        if (!out.changed)
+        {
+            p.f() = p.mass()*a[k];
+            continue;
+        }
+        const vector D = toFoam(out.displacement);
+        const vector vFinal = toFoam(out.velocity);
+        p.f() = 2*p.mass()*(vFinal - D/dt)/dt;
+        p.U() = 2*D/dt - vFinal;
+        if (settings_.rotation)
+        {
+            p.angularMomentum() =
+                p.momentOfInertia()*toFoam(out.angularVelocity);
+        }
+    }
+}
+
+
+template<class CloudType>
+void Foam::TrajectoryCollision<CloudType>::resolveStep() const
+{
+    using namespace trajectoryCollisionDetail;
+
+    // The model's own cost: CPU time of this thread, from here to the end
+    const scalar cpuStart = threadCpuTime();
+
+    // nSubCycles() is const in the base class, but the step is resolved
+    // here, once per time index, because this is the one hook that runs
+    // before the first velocity half-step: the parcels are changed here.
+    CloudType& cloud = const_cast<CloudType&>(this->owner());
+    const scalar dt = cloud.db().time().deltaTValue();
+
+    // Large clouds are read in cell order (mesh and parcels in memory)
+    const label sortInterval = coeffs_.sortInterval;
+    if
+    (
+        sortInterval > 0
+     && (!sorted_ || cloud.db().time().timeIndex() % sortInterval == 0)
+    )
+    {
+        sortCloud(cloud);
+        sorted_ = true;
+    }
+
+    packedRecords packed;
+    vectorField a;
+    std::vector<parcelType*> local;
+    scalar maxKick = packParcels(cloud, dt, packed, a, local);
+
+    // Resting contacts: by default those approaching slower than what
+    // gravity (with buoyancy) adds in two steps, 2 |a| dt
+    if (coeffs_.automaticRestingSpeed)
+    {
+        reduce(maxKick, maxOp<scalar>());
+        settings_.restingSpeed = 4*maxKick;
+    }
+
+    // Decomposed: each processor its own parcels with copies of those
+    // within reach, where the check holds; otherwise every processor the
+    // whole step (erosion needs every impact on the face's processor)
+    parallelFigures figures;
+    figures.parallel = Pstream::parRun();
+    labelList bodyOf;
+    hardSphere::StepStatistics stats;
+    figures.halo =
+        figures.parallel && coeffs_.halo && !erosion_->active()
+     && resolveHalo(dt, packed, bodyOf, stats, figures);
+    if (!figures.halo)
+    {
+        stats = resolveReplicated(dt, packed, bodyOf);
+        if (erosion_->active())
+        {
+            erosion_->accumulate(impacts_, bodies_, wallFaces_);
+        }
+    }
+    figures.ownMin = figures.ownMax = local.size();
+    reduce(figures.ownMin, minOp<label>());
+    reduce(figures.ownMax, maxOp<label>());
+
+    // Hand the outcome to the two half-steps through f
+    handBack(local, a, bodyOf, dt);
+
+    const scalar cpu = threadCpuTime() - cpuStart;
+    figures.cpuMax = cpu;
+    reduce(figures.cpuMax, maxOp<scalar>());
+    report_.write(stats, cpu, settings_.restingSpeed > 0, gravity_, figures);
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,97 @@
+/*---------------------------------------------------------------------------*\
+  trajectoryCollision: hard-sphere collisions for OpenFOAM's lagrangian
+  library (v1912). See TrajectoryCollision.H.
+
+Description
+    The decomposed step's exchanges between processors (the halo): each
+    processor resolves its own parcels with copies of the other processors'
+    parcels that can reach them within the step, then checks that every
+    copy followed its owner's history (hardSphere/haloCheck.hpp).
+
+    Who needs a parcel: the parcels' box (over all processors) is cut into
+    at most 16 cells a side, no smaller than the halo width H; each
+    processor marks the cells its parcels are in (one bit a cell, 512 bytes,
+    gathered on all processors). A parcel goes, as a copy, to every other
+    processor with a parcel in a cell within H of it (or of a periodic
+    image of it). Only the parcels and their histories travel, to the
+    processors that need them.
+
+    The halo width: H = 4 r + 4 s, with r the largest radius and s the
+    longest path of the step (|U| dt + |a| dt^2/2, over all parcels). A
+    parcel beyond the halo of a processor's parcels can then touch one of
+    them within the step only if the two travel more than 2 r + 4 s: the
+    check of the step asks that no parcel went further than r + 2 s
+    (checked on the speeds the step reached).
+
+SourceFiles
+    haloExchange.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef trajectoryCollisionHaloExchange_H
+#define trajectoryCollisionHaloExchange_H
+
+#include "parcelExchange.H"
+#include "haloCheck.hpp"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace trajectoryCollisionDetail
+{
+
+//- The bodies of a decomposed step: this processor's own parcels and the
+//  copies of others', in the order of their identities
+struct haloStep
+{
+    std::vector<hardSphere::Body> bodies;
+    std::vector<char> own;
+    std::vector<label> packedIndex;    //!< own: index in the packed parcels
+
+    //- Own bodies sent as copies to each processor, in the order sent
+    List<labelList> sentTo;
+
+    //- Copies received from each processor, in the order received
+    List<labelList> receivedFrom;
+
+    scalar halo = 0;         //!< width H
+    scalar reach = 0;        //!< most travel the check allows, r + 2 s
+    label copies = 0;
+    label bytesSent = 0;
+};
+
+//- Build the step's bodies from this processor's packed parcels (the
+//  periodic translations of the case given), exchanging the copies
+void buildHalo
+(
+    const packedRecords& mine,
+    const std::vector<hardSphere::Vector>& periodic,
+    const scalar dt,
+    haloStep& h
+);
+
+//- After the step: is the decomposed step the whole scene's step? Sends
+//  the histories of the copies to where they were copied, checks the
+//  copies received, and the speeds reached (reach). True on all
+//  processors, or false on all. tainted: own parcels found tainted here.
+bool haloHolds
+(
+    haloStep& h,
+    const std::vector<hardSphere::HistoryEntry>& log,
+    const scalar dt,
+    label& tainted
+);
+
+//- The step's counts summed over the processors (the largest of the
+//  largest); each processor counted its own parcels' events
+void sumOverProcessors(hardSphere::StepStatistics& s);
+
+} // End namespace trajectoryCollisionDetail
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
