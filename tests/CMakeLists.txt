@@ -77,7 +77,7 @@ endforeach()
 
 # Decomposed runs (mpirun --oversubscribe), cyclic boundaries, restart,
 # reordering of the cloud
-foreach(class ParallelSerial Cyclic Restart BedRestart LargeIdentities CloudOrder)
+foreach(class ParallelSerial Cyclic Restart BedRestart LargeIdentities CloudOrder Decompositions)
     tc_solver_test(test_parallel ${class})
     set_tests_properties(solver.${class} PROPERTIES LABELS "solver;parallel")
 endforeach()

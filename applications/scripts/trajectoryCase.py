@@ -10,6 +10,7 @@ Only the Python standard library is used.
 """
 
 import os
+import random
 import shutil
 import subprocess
 import time as _time
@@ -352,11 +353,11 @@ cloudFunctions {{}}
         self.runTime = _time.time() - t0
         return rc
 
-    def run(self, parcels, nProcs=1):
+    def run(self, parcels, nProcs=1, method="simple"):
         self.write(parcels)
         self.prepare()
         if nProcs > 1:
-            self.solveParallel(nProcs)
+            self.solveParallel(nProcs, method)
         else:
             self.solve()
         return self.states()
@@ -379,10 +380,28 @@ cloudFunctions {{}}
 
     # -- parallel ----------------------------------------------------------
     def decompose(self, nProcs, method="simple"):
-        """decomposePar into nProcs slabs along x (simple), or scotch."""
+        """decomposePar into nProcs slabs along x (simple), blocks
+        (hierarchical: nProcs split over y and z), every cell to a rank at
+        random (random: the manual method with a random cell list, every
+        parcel near a processor boundary), or scotch (when OpenFOAM has it;
+        Debian's v1912 has not)."""
         coeffs = ""
         if method == "simple":
             coeffs = "coeffs { n (%d 1 1); }" % nProcs
+        elif method == "hierarchical":
+            ny = 2 if nProcs % 2 == 0 else 1
+            coeffs = "coeffs { n (1 %d %d); order xyz; }" % (ny, nProcs // ny)
+        elif method == "random":
+            nCells = self.cells[0] * self.cells[1] * self.cells[2]
+            rnd = random.Random(nProcs)
+            owner = [k % nProcs for k in range(nCells)]
+            rnd.shuffle(owner)
+            for where in ("constant", "constant/polyMesh"):
+                foam_file(os.path.join(self.path, where, "cellDecomposition"), "labelList",
+                          "cellDecomposition",
+                          "\n%d\n(\n%s\n)\n" % (nCells, "\n".join(map(str, owner))))
+            method = "manual"
+            coeffs = 'manualCoeffs { dataFile "cellDecomposition"; }'
         foam_file(os.path.join(self.path, "system/decomposeParDict"), "dictionary",
                   "decomposeParDict",
                   "\nnumberOfSubdomains %d;\nmethod %s;\n%s\n" % (nProcs, method, coeffs))

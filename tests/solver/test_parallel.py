@@ -391,5 +391,59 @@ class CloudOrder(unittest.TestCase):
             print("RESULT cloudOrder_np%d max_difference=%g" % (n, worst))
 
 
+class Decompositions(unittest.TestCase):
+    """The result does not depend on how the cloud is laid out: the states
+    on 1, 2, 3 and 4 ranks, decomposed 'simple' (slabs along x) and at
+    random (every cell to a rank at random: Debian's v1912 has no scotch,
+    and a random layout puts nearly every parcel next to another rank), with the cloud never reordered (sortInterval 0) and reordered
+    by cell in every step (1), are those of the serial run (1e-10: the
+    bodies are resolved in the order of their identities everywhere, so
+    the same arithmetic is done; what is left is the written precision).
+    Scenes: the boundary scene (pairs, a cradle and wall impacts on the
+    slab boundaries) and a gas of 200 spheres under gravity with walls for
+    100 steps. The halo must carry the decomposed steps (copies held, the
+    check passing in most steps)."""
+
+    coeffs = {"e": 0.9, "mu": 0.3, "walls": {"walls": {"e": 0.8, "mu": 0.2}}}
+
+    def runs(self, name, parcels, **kw):
+        reference = None
+        worst, halo, replicated = 0.0, 0, 0
+        for n in (1, 2, 3, 4):
+            for method in (("simple",) if n == 1 else ("simple", "random")):
+                for interval in (0, 1):
+                    case = BoxCase(os.path.join(WORK, "Decomp_%s_%d%s%d" % (name, n, method, interval)),
+                                   coeffs=dict(self.coeffs, sortInterval=interval), **kw)
+                    states = case.run(parcels, nProcs=n, method=method)
+                    if reference is None:
+                        reference = states
+                        continue
+                    self.assertEqual(sorted(states), sorted(reference))
+                    for t in reference:
+                        d = worstDifference(reference[t], states[t])
+                        self.assertLess(d, 1e-10, "%d ranks, %s, sortInterval %d, t = %g"
+                                        % (n, method, interval, t))
+                        worst = max(worst, d)
+                    if n > 1:
+                        halo += len(re.findall(r", halo \(copies [1-9]", case.log))
+                        replicated += case.log.count(", replicated (")
+        print("RESULT decompositions_%s max_difference=%g halo_steps=%d replicated_steps=%d"
+              % (name, worst, halo, replicated))
+        return halo, replicated
+
+    def test_boundaryScene(self):
+        parcels, dt = boundaryScene()
+        halo, replicated = self.runs("boundary", parcels, deltaT=dt, endTime=3 * dt,
+                                     cells=(20, 20, 20))
+        self.assertGreater(halo, replicated)
+
+    def test_gasUnderGravity(self):
+        parcels, L = Restart().scene()
+        halo, replicated = self.runs("gas", parcels, size=(L, L, L), cells=(6, 6, 6), deltaT=1e-4,
+                                     endTime=0.01, writeInterval=25, g=(0, 0, -9.81),
+                                     forces=["gravity"])
+        self.assertGreater(halo, 4 * replicated)
+
+
 if __name__ == "__main__":
     unittest.main()

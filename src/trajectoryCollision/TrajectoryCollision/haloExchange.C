@@ -12,6 +12,7 @@
 #include "UOPstream.H"
 
 #include <numeric>
+#include <unordered_map>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -37,81 +38,6 @@ struct packedHistory
         v(r.e.angularVelocity);
     }
 };
-
-//- The coarse cells of the parcels' box, one bit a cell
-struct cellMap
-{
-    static constexpr int most = 16;
-    hardSphere::Vector lower, size;
-    int n[3] = {1, 1, 1};
-
-    cellMap(const hardSphere::Vector& lo, const hardSphere::Vector& hi, scalar H)
-    :
-        lower(lo)
-    {
-        for (int c = 0; c < 3; ++c)
-        {
-            const scalar L = hi[c] - lo[c];
-            n[c] = std::max(1, std::min(most, int(L/std::max(H, VSMALL))));
-            size[c] = std::max(L/n[c], VSMALL);
-        }
-    }
-
-    int cells() const { return n[0]*n[1]*n[2]; }
-
-    int at(int i, int j, int k) const { return i + n[0]*(j + n[1]*k); }
-
-    //- The cell index range along c of [a, b] (empty: lo > hi)
-    void range(int c, scalar a, scalar b, int& lo, int& hi) const
-    {
-        lo = std::max(0, int(std::floor((a - lower[c])/size[c])));
-        hi = std::min(n[c] - 1, int(std::floor((b - lower[c])/size[c])));
-    }
-
-    int cellOf(const hardSphere::Vector& x) const
-    {
-        int ijk[3];
-        for (int c = 0; c < 3; ++c)
-        {
-            int lo, hi;
-            range(c, x[c], x[c], lo, hi);
-            ijk[c] = std::min(std::max(lo, 0), n[c] - 1);
-        }
-        return at(ijk[0], ijk[1], ijk[2]);
-    }
-
-    //- Visit every cell the box [x - H, x + H] overlaps
-    template<class Visit>
-    void near(const hardSphere::Vector& x, scalar H, Visit&& visit) const
-    {
-        int lo[3], hi[3];
-        for (int c = 0; c < 3; ++c)
-        {
-            range(c, x[c] - H, x[c] + H, lo[c], hi[c]);
-            if (lo[c] > hi[c]) return;
-        }
-        for (int k = lo[2]; k <= hi[2]; ++k)
-            for (int j = lo[1]; j <= hi[1]; ++j)
-                for (int i = lo[0]; i <= hi[0]; ++i)
-                    visit(at(i, j, k));
-    }
-};
-
-//- The bits as labels (31 a label, whatever the label's size)
-labelList packBits(const std::vector<char>& bits)
-{
-    labelList packed((bits.size() + 30)/31, 0);
-    for (std::size_t b = 0; b < bits.size(); ++b)
-    {
-        if (bits[b]) packed[b/31] |= label(1) << (b % 31);
-    }
-    return packed;
-}
-
-bool bitOf(const labelList& packed, int b)
-{
-    return (packed[b/31] >> (b % 31)) & 1;
-}
 
 //- All sums of -1, 0, +1 times each periodic translation
 std::vector<hardSphere::Vector> images(const std::vector<hardSphere::Vector>& periodic)
@@ -146,74 +72,8 @@ void haloWidth(const packedRecords& mine, const scalar dt, haloStep& h)
     h.reach = r + 2*s;
 }
 
-//- To each processor: the indices (into mine) of the parcels it needs
-List<labelList> whoNeeds
-(
-    const packedRecords& mine,
-    const std::vector<hardSphere::Vector>& periodic,
-    const scalar H
-)
-{
-    const label nMine = nRecords<packedParcel>(mine);
-    std::vector<hardSphere::Vector> x(nMine);
-    hardSphere::Vector lo = hardSphere::Vector::Constant(GREAT);
-    hardSphere::Vector hi = -lo;
-    for (label i = 0; i < nMine; ++i)
-    {
-        x[i] = toEigen(unpack<packedParcel>(mine, i).position);
-        lo = lo.cwiseMin(x[i]);
-        hi = hi.cwiseMax(x[i]);
-    }
-    vector foamLo(lo.x(), lo.y(), lo.z()), foamHi(hi.x(), hi.y(), hi.z());
-    reduce(foamLo, minOp<vector>());
-    reduce(foamHi, maxOp<vector>());
-    const cellMap map(toEigen(foamLo), toEigen(foamHi), H);
-
-    std::vector<char> bits(map.cells(), 0);
-    for (const hardSphere::Vector& p : x) bits[map.cellOf(p)] = 1;
-    List<labelList> all(Pstream::nProcs());
-    all[Pstream::myProcNo()] = packBits(bits);
-    Pstream::gatherList(all);
-    Pstream::scatterList(all);
-
-    // The other processors with a parcel in each cell
-    std::vector<std::vector<label>> holders(map.cells());
-    forAll(all, proci)
-    {
-        if (proci == Pstream::myProcNo()) continue;
-        for (int c = 0; c < map.cells(); ++c)
-        {
-            if (bitOf(all[proci], c)) holders[c].push_back(proci);
-        }
-    }
-
-    const std::vector<hardSphere::Vector> shifts = images(periodic);
-    List<DynamicList<label>> send(Pstream::nProcs());
-    labelList lastSent(Pstream::nProcs(), -1);
-    for (label i = 0; i < nMine; ++i)
-    {
-        for (const hardSphere::Vector& shift : shifts)
-        {
-            map.near(x[i] + shift, H, [&](int c)
-            {
-                for (const label proci : holders[c])
-                {
-                    if (lastSent[proci] != i)
-                    {
-                        lastSent[proci] = i;
-                        send[proci].append(i);
-                    }
-                }
-            });
-        }
-    }
-    List<labelList> result(Pstream::nProcs());
-    forAll(send, proci) result[proci].transfer(send[proci]);
-    return result;
-}
-
 //- Send records to processors (toProc[proci]) and receive theirs
-List<packedRecords> exchange(const List<packedRecords>& toProc, label& bytes)
+List<packedRecords> exchangeRecords(const List<packedRecords>& toProc, label& bytes)
 {
     PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
     bytes = 0;
@@ -236,6 +96,151 @@ List<packedRecords> exchange(const List<packedRecords>& toProc, label& bytes)
     return received;
 }
 
+//- Points in cells of size h (a hash grid): which lie within H of x along
+//  every axis (H <= h)?
+class pointGrid
+{
+    scalar h_;
+    std::unordered_map<std::int64_t, std::vector<hardSphere::Vector>> cells_;
+
+    static constexpr std::int64_t bias = std::int64_t(1) << 20;
+
+    std::int64_t index(const scalar a) const
+    {
+        const scalar q = std::floor(a/h_);
+        return std::int64_t(max(scalar(1 - bias), min(scalar(bias - 1), q)));
+    }
+
+    static std::int64_t key(std::int64_t i, std::int64_t j, std::int64_t k)
+    {
+        return ((i + bias) << 42) | ((j + bias) << 21) | (k + bias);
+    }
+
+public:
+    explicit pointGrid(const scalar h) : h_(h) {}
+
+    void insert(const hardSphere::Vector& x)
+    {
+        cells_[key(index(x.x()), index(x.y()), index(x.z()))].push_back(x);
+    }
+
+    bool near(const hardSphere::Vector& x, const scalar H) const
+    {
+        const std::int64_t i = index(x.x()), j = index(x.y()), k = index(x.z());
+        for (std::int64_t a = i - 1; a <= i + 1; ++a)
+            for (std::int64_t b = j - 1; b <= j + 1; ++b)
+                for (std::int64_t c = k - 1; c <= k + 1; ++c)
+                {
+                    const auto it = cells_.find(key(a, b, c));
+                    if (it == cells_.end()) continue;
+                    for (const hardSphere::Vector& y : it->second)
+                    {
+                        if ((x - y).cwiseAbs().maxCoeff() <= H) return true;
+                    }
+                }
+        return false;
+    }
+};
+
+//- Is x within H of the box [lo, hi] along every axis?
+bool nearBox
+(
+    const hardSphere::Vector& x,
+    const hardSphere::Vector& lo,
+    const hardSphere::Vector& hi,
+    const scalar H
+)
+{
+    return (x.array() >= lo.array() - H).all() && (x.array() <= hi.array() + H).all();
+}
+
+//- To each processor: the indices (into mine) of the parcels it needs: those
+//  within H (along every axis) of one of its parcels, periodic images
+//  included. Found through the processors' boxes (gathered: six scalars a
+//  processor) and the positions of the parcels near each neighbour's box
+//  (sent to that neighbour only).
+List<labelList> whoNeeds
+(
+    const packedRecords& mine,
+    const std::vector<hardSphere::Vector>& periodic,
+    const scalar H,
+    label& bytes
+)
+{
+    const label nMine = nRecords<packedParcel>(mine);
+    const label me = Pstream::myProcNo();
+    std::vector<hardSphere::Vector> x(nMine);
+    hardSphere::Vector lo = hardSphere::Vector::Constant(GREAT);
+    hardSphere::Vector hi = -lo;
+    for (label i = 0; i < nMine; ++i)
+    {
+        x[i] = toEigen(unpack<packedParcel>(mine, i).position);
+        lo = lo.cwiseMin(x[i]);
+        hi = hi.cwiseMax(x[i]);
+    }
+    List<scalarField> boxes(Pstream::nProcs());
+    boxes[me] = scalarField({lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z()});
+    Pstream::gatherList(boxes);
+    Pstream::scatterList(boxes);
+    auto lower = [&](label q) { return hardSphere::Vector(boxes[q][0], boxes[q][1], boxes[q][2]); };
+    auto upper = [&](label q) { return hardSphere::Vector(boxes[q][3], boxes[q][4], boxes[q][5]); };
+
+    // My parcels (by any image) within H of each neighbour's box, to it
+    const std::vector<hardSphere::Vector> shifts = images(periodic);
+    List<packedRecords> toProc(Pstream::nProcs());
+    forAll(boxes, q)
+    {
+        if (q == me) continue;
+        DynamicList<scalar> near;
+        for (const hardSphere::Vector& p : x)
+        {
+            for (const hardSphere::Vector& s : shifts)
+            {
+                if (nearBox(p + s, lower(q), upper(q), H))
+                {
+                    near.append(p.x()); near.append(p.y()); near.append(p.z());
+                    break;
+                }
+            }
+        }
+        toProc[q].scalars.transfer(near);
+        if (toProc[q].scalars.size()) toProc[q].labels.setSize(1, 0);
+    }
+    const List<packedRecords> theirs = exchangeRecords(toProc, bytes);
+
+    // Mine that one of theirs is within H of: to them
+    List<labelList> result(Pstream::nProcs());
+    forAll(theirs, q)
+    {
+        const scalarField& y = theirs[q].scalars;
+        if (y.empty()) continue;
+        pointGrid grid(H);
+        for (label k = 0; k + 2 < y.size(); k += 3)
+        {
+            grid.insert(hardSphere::Vector(y[k], y[k + 1], y[k + 2]));
+        }
+        DynamicList<label> send;
+        for (label i = 0; i < nMine; ++i)
+        {
+            for (const hardSphere::Vector& s : shifts)
+            {
+                if
+                (
+                    nearBox(x[i] + s, lower(q), upper(q), H)
+                 && grid.near(x[i] + s, H)
+                )
+                {
+                    send.append(i);
+                    break;
+                }
+            }
+        }
+        result[q].transfer(send);
+    }
+    return result;
+}
+
+
 } // End anonymous namespace
 
 
@@ -250,7 +255,8 @@ void Foam::trajectoryCollisionDetail::buildHalo
 )
 {
     haloWidth(mine, dt, h);
-    const List<labelList> needs = whoNeeds(mine, periodic, h.halo);
+    label positionBytes = 0;
+    const List<labelList> needs = whoNeeds(mine, periodic, h.halo, positionBytes);
 
     List<packedRecords> toProc(Pstream::nProcs());
     forAll(needs, proci)
@@ -261,7 +267,8 @@ void Foam::trajectoryCollisionDetail::buildHalo
             pack(unpack<packedParcel>(mine, needs[proci][k]), toProc[proci], k);
         }
     }
-    const List<packedRecords> received = exchange(toProc, h.bytesSent);
+    const List<packedRecords> received = exchangeRecords(toProc, h.bytesSent);
+    h.bytesSent += positionBytes;
 
     // Own and copies, then in the order of identities
     struct entry { hardSphere::Body body; label proc; label k; };
@@ -352,7 +359,7 @@ bool Foam::trajectoryCollisionDetail::haloHolds
         toProc[proci].labels.append(label(sent.size()));
     }
     label bytes = 0;
-    const List<packedRecords> received = exchange(toProc, bytes);
+    const List<packedRecords> received = exchangeRecords(toProc, bytes);
     h.bytesSent += bytes;
 
     std::vector<std::pair<int, std::vector<hardSphere::HistoryEntry>>> owners;

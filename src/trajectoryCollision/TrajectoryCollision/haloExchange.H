@@ -8,13 +8,13 @@ Description
     parcels that can reach them within the step, then checks that every
     copy followed its owner's history (hardSphere/haloCheck.hpp).
 
-    Who needs a parcel: the parcels' box (over all processors) is cut into
-    at most 16 cells a side, no smaller than the halo width H; each
-    processor marks the cells its parcels are in (one bit a cell, 512 bytes,
-    gathered on all processors). A parcel goes, as a copy, to every other
-    processor with a parcel in a cell within H of it (or of a periodic
-    image of it). Only the parcels and their histories travel, to the
-    processors that need them.
+    Who needs a parcel: every processor whose parcels (or their periodic
+    images) it comes within H of, along every axis. The processors' boxes
+    are gathered (six scalars a processor); each sends the positions of
+    its parcels within H of a neighbour's box to that neighbour, which
+    sends back, as copies, its parcels within H of one of them. Only
+    positions, parcels and histories travel, and only to the processors
+    that need them.
 
     The halo width: H = 4 r + 4 s, with r the largest radius and s the
     longest path of the step (|U| dt + |a| dt^2/2, over all parcels). A
