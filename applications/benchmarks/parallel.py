@@ -1,19 +1,42 @@
 #!/usr/bin/python3
-"""Parallel benchmark (not a test): the dilute scene of dilute.py with N
-parcels (default 1e5) on 1 and 2 ranks (decomposePar simple slabs, mpirun),
-collisionModel none and trajectory. Prints per-step times (the master's
-ExecutionTime from the end of the first step to the end of the last) and
-the speedups.
+"""Parallel benchmark (not a test): the dilute scene of dilute.py (2 %
+solids, d = 1 mm, rms speed 1 m/s) with N parcels (default 1e5) on 1, 2
+and 4 ranks, collisionModel none and trajectory (parallel halo, and
+optionally parallel replicated), at the scene's step (dt = 1e-4 s, 0.1 d
+per step at the rms speed) and at ten times it (about one diameter per
+step, where the model is worth most).
 
     source etc/bashrc && /usr/bin/python3 applications/benchmarks/parallel.py
-        [--size 1e5] [--steps 20] [--repeat 3] [--work DIR]
+        [--size 1e5] [--steps 20] [--repeat 2] [--ranks 1 2 4]
+        [--factors 1 10] [--replicated] [--work DIR]
 
-Each case runs --repeat times (default 3) and the fastest run counts: on
-a shared virtual machine single runs scatter by +-30%. Measure on an
-otherwise idle machine: the speedup of 2 ranks needs both cores.
+Decomposition: 'simple' slabs along x on 2 ranks, 'hierarchical' 2 x 2
+pillars on 4 (the compact blocks scotch would give for a cube; Debian's
+v1912 has no scotch). 4 ranks on the 2 cores of the test machine are
+oversubscribed; MPI yields while idle (OMPI_MCA_mpi_yield_when_idle 1) so
+that the CPU times below count work, not waiting.
+
+Figures, per step (from the end of the first step to the end of the last):
+  model cpu    the model's own CPU time (collisions.dat cpuMin, cpuMax:
+               least and most over the ranks), and the most over the ranks
+               against the serial figure
+  solver       the master's ExecutionTime per step (CPU), with the model
+               and with `none` on the same ranks in the same run, and their
+               ratio
+  parcels      own parcels on the fullest rank, copies on the rank with the
+               most, and their ratio (copies / own)
+  bytes        most bytes one rank sent in a step (positions, copies and
+               their histories)
+  replicated   steps the halo check rejected (resolved replicated)
+Each case runs --repeat times and the fastest run counts (single runs
+scatter by +-30 % on a shared virtual machine).
+
+Then a projection to 16 .. 1024 ranks of a 1e6-parcel scene of the same
+kind (not run): see project().
 """
 
 import argparse
+import math
 import os
 import sys
 import tempfile
@@ -23,14 +46,30 @@ sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "scripts"))
 import dilute  # noqa: E402
 import trajectoryCase as tc  # noqa: E402
+from collisionsDat import read_collisions  # noqa: E402
+
+MODELS = {
+    "none": ("none", {}),
+    "trajectory": ("trajectory", dilute.TRAJ),
+    "traj-replicated": ("trajectory", dict(dilute.TRAJ, parallel="replicated")),
+}
 
 
-def run(model, n, steps, parcels, L, nProcs, work, repeat=1):
-    name, coeffs = dilute.MODELS[model]
+def method(nProcs):
+    return "simple" if nProcs <= 2 else "hierarchical"
+
+
+def mean(values):
+    return sum(values)/len(values) if values else float("nan")
+
+
+def run(model, n, steps, parcels, L, nProcs, factor, work, repeat):
+    name, coeffs = MODELS[model]
     cells = max(1, int(round(L/dilute.CELL)))
+    dt = dilute.DT*factor
     case = tc.BoxCase(
-        os.path.join(work, "N%d_%s_np%d" % (n, model, nProcs)), size=(L, L, L),
-        cells=(cells, cells, cells), deltaT=dilute.DT, endTime=steps*dilute.DT,
+        os.path.join(work, "N%d_%s_np%d_x%g" % (n, model, nProcs, factor)), size=(L, L, L),
+        cells=(cells, cells, cells), deltaT=dt, endTime=steps*dt,
         writeInterval=10*steps + 1000, collisionModel=name, coeffs=coeffs,
         patchInteraction=dilute.REBOUND)
     case.write(parcels)
@@ -38,34 +77,100 @@ def run(model, n, steps, parcels, L, nProcs, work, repeat=1):
     best = None
     for _ in range(repeat):
         if nProcs > 1:
-            case.solveParallel(nProcs, reconstruct=False)
+            case.solveParallel(nProcs, method(nProcs), reconstruct=False)
         else:
             case.solve()
         ex = [float(x) for x in dilute.EXEC.findall(case.log)]
-        perStep = (ex[-1] - ex[0])/(len(ex) - 1)
-        best = perStep if best is None else min(best, perStep)
+        row = {"solver": (ex[-1] - ex[0])/(len(ex) - 1)}
+        if name == "trajectory":
+            rows = read_collisions(case)[1:]
+            col = lambda c: [r[c] for r in rows]  # noqa: E731
+            row.update(cpuMin=mean(col("cpuMin")), cpuMax=mean(col("cpuMax")),
+                       copiesMax=mean(col("copiesMax")), ownMax=mean(col("ownMax")),
+                       bytesMax=mean(col("bytesMax")), replicated=sum(col("replicated")),
+                       tainted=sum(col("tainted")), steps=len(rows))
+        if best is None or row["solver"] < best["solver"]:
+            best = row
     return best
+
+
+def project(n1, cost, factor, H, N=1e6):
+    """The model's CPU per step on P ranks for N parcels: own N/P plus the
+    copies, each costing the serial per-parcel cost (measured), plus the
+    exchange (each rank sends its boundary parcels' positions, copies and
+    histories: about 200 bytes a copy, at 1 GB/s, and 26 neighbours at
+    5 us latency per message, 3 messages a step). Copies: the parcels
+    within H of a cubic subdomain of side l = L/P^(1/3) (L the box of N
+    parcels at 2 % solids): ((l + 2H)^3 - l^3)/l^3 of own, an upper bound
+    for interior subdomains (scotch blocks are about cubes). H: the halo
+    width measured here (4 r + 4 s_max)."""
+    L = (N*math.pi/6*dilute.D**3/dilute.PHI)**(1/3)
+    rows = []
+    for P in (16, 64, 256, 1024):
+        l = L/P**(1/3)
+        f = ((l + 2*H)**3 - l**3)/l**3
+        own = N/P
+        compute = cost*own*(1 + f)
+        comm = 200*own*f/1e9 + 26*3*5e-6
+        rows.append((P, own, f, 1e3*compute, 1e3*comm, 1e3*(compute + comm)))
+    return L, rows
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--size", type=float, default=1e5)
     ap.add_argument("--steps", type=int, default=20)
-    ap.add_argument("--repeat", type=int, default=3,
-                    help="runs of each case; the fastest counts (default 3)")
+    ap.add_argument("--repeat", type=int, default=2,
+                    help="runs of each case; the fastest counts (default 2)")
+    ap.add_argument("--ranks", type=int, nargs="+", default=[1, 2, 4])
+    ap.add_argument("--factors", type=float, nargs="+", default=[1, 10],
+                    help="time steps, in units of the scene's 1e-4 s")
+    ap.add_argument("--replicated", action="store_true",
+                    help="also run parallel replicated (every rank every parcel)")
     ap.add_argument("--work", default=os.path.join(tempfile.gettempdir(), "trajectoryParallelBench"))
     args = ap.parse_args()
+    os.environ["OMPI_MCA_mpi_yield_when_idle"] = "1"
     n = int(args.size)
     parcels, L = dilute.scene(n)
-    rows = []
-    for model in ("none", "trajectory"):
-        t1 = run(model, n, args.steps, parcels, L, 1, args.work, args.repeat)
-        t2 = run(model, n, args.steps, parcels, L, 2, args.work, args.repeat)
-        rows.append((model, t1, t2))
-    print("| N | model | 1 rank [ms/step] | 2 ranks [ms/step] | speedup |")
-    print("|---:|---|---:|---:|---:|")
-    for model, t1, t2 in rows:
-        print("| %d | %s | %.1f | %.1f | %.2f |" % (n, model, 1e3*t1, 1e3*t2, t1/t2))
+    models = ["none", "trajectory"] + (["traj-replicated"] if args.replicated else [])
+    vmax = max(math.sqrt(sum(u*u for u in p.U)) for p in parcels)
+
+    print("| step | ranks | model | model cpu per rank [ms/step] (min - max) | max / serial "
+          "| solver [ms/step] | none [ms/step] | x none | own (fullest rank) | copies (most) "
+          "| copies / own | bytes sent (most) | replicated steps |")
+    print("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    serialCost = {}
+    for factor in args.factors:
+        serial = None
+        for ranks in args.ranks:
+            none = run("none", n, args.steps, parcels, L, ranks, factor, args.work, args.repeat)
+            for model in models[1:]:
+                r = run(model, n, args.steps, parcels, L, ranks, factor, args.work, args.repeat)
+                if ranks == 1 and model == "trajectory":
+                    serial = r["cpuMax"]
+                    serialCost[factor] = serial/n
+                ratio = r["cpuMax"]/serial if serial else float("nan")
+                copies = r["copiesMax"] if ranks > 1 else 0
+                own = r["ownMax"] if ranks > 1 else n
+                print("| %g d | %d | %s | %.1f - %.1f | %.2f | %.1f | %.1f | %.2f | %d | %d | %.3f | %d | %d / %d |"
+                      % (0.1*factor, ranks, model, 1e3*r["cpuMin"], 1e3*r["cpuMax"], ratio,
+                         1e3*r["solver"], 1e3*none["solver"], r["solver"]/none["solver"],
+                         own, copies, copies/own, r["bytesMax"] if ranks > 1 else 0,
+                         r["replicated"] if ranks > 1 else 0, r["steps"]), flush=True)
+
+    for factor, cost in serialCost.items():
+        s = vmax*dilute.DT*factor
+        H = 4*0.5*dilute.D + 4*s
+        Lp, rows = project(n, cost, factor, H)
+        print()
+        print("Projection, 1e6 parcels (box %.3f m), step %g d: serial cost %.2f us per parcel-step "
+              "(measured), halo H = %.2f mm" % (Lp, 0.1*factor, 1e6*cost, 1e3*H))
+        print()
+        print("| ranks | own per rank | copies / own | compute [ms/step] | exchange [ms/step] "
+              "| model per rank [ms/step] |")
+        print("|---:|---:|---:|---:|---:|---:|")
+        for P, own, f, comp, comm, tot in rows:
+            print("| %d | %d | %.2f | %.2f | %.3f | %.2f |" % (P, own, f, comp, comm, tot))
 
 
 if __name__ == "__main__":

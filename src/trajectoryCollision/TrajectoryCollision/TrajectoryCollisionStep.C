@@ -276,7 +276,8 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
     handBack(local, a, bodyOf, dt);
 
     const scalar cpu = threadCpuTime() - cpuStart;
-    figures.cpuMax = cpu;
+    figures.cpuMin = figures.cpuMax = cpu;
+    reduce(figures.cpuMin, minOp<scalar>());
     reduce(figures.cpuMax, maxOp<scalar>());
     report_.write(stats, cpu, settings_.restingSpeed > 0, gravity_, figures);
 }

@@ -55,6 +55,10 @@ std::vector<hardSphere::Vector> images(const std::vector<hardSphere::Vector>& pe
     return shifts;
 }
 
+//- The halo's allowance for parcels that speed up in the step: a parcel
+//  may travel this many times the longest path of the step's start
+static const scalar haloMargin = 1.5;
+
 //- Halo width and the travel the check allows, from the largest radius
 //  and path of the step over all processors
 void haloWidth(const packedRecords& mine, const scalar dt, haloStep& h)
@@ -68,8 +72,8 @@ void haloWidth(const packedRecords& mine, const scalar dt, haloStep& h)
     }
     reduce(r, maxOp<scalar>());
     reduce(s, maxOp<scalar>());
-    h.halo = 4*r + 4*s;
-    h.reach = r + 2*s;
+    h.halo = 2*r + 2*haloMargin*s;
+    h.reach = haloMargin*s;
 }
 
 //- Send records to processors (toProc[proci]) and receive theirs

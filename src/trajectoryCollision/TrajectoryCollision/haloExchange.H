@@ -16,12 +16,14 @@ Description
     positions, parcels and histories travel, and only to the processors
     that need them.
 
-    The halo width: H = 4 r + 4 s, with r the largest radius and s the
-    longest path of the step (|U| dt + |a| dt^2/2, over all parcels). A
-    parcel beyond the halo of a processor's parcels can then touch one of
-    them within the step only if the two travel more than 2 r + 4 s: the
-    check of the step asks that no parcel went further than r + 2 s
-    (checked on the speeds the step reached).
+    The halo width: H = 2 r + 2 f s, with r the largest radius, s the
+    longest path of the step's start (|U| dt + |a| dt^2/2, over all
+    parcels) and f = 1.5. A parcel beyond the halo of a processor's parcels
+    can then touch one of them within the step only if the two travel more
+    than 2 f s together: the check of the step asks that no parcel went
+    further than f s (on the speeds the step reached; collisions can speed
+    a parcel up). Longer chains of collisions that reach into the halo
+    from beyond it are found by the histories.
 
 SourceFiles
     haloExchange.C

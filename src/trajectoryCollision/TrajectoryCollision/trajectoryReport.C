@@ -55,6 +55,7 @@ std::vector<Foam::trajectoryReport::column> Foam::trajectoryReport::columns
         value("cpu", cpu),
         count("redone", s.restingRedone),
         count("unsolved", s.restingUnsolved),
+        value("cpuMin", p.parallel ? p.cpuMin : cpu),
         value("cpuMax", p.parallel ? p.cpuMax : cpu),
         count("replicated", p.parallel && !p.halo),
         count("copies", p.copies),
@@ -147,8 +148,8 @@ void Foam::trajectoryReport::openFile(const std::vector<column>& cols)
         << "# redone, unsolved: resting solutions the energy guard redid by"
         << " plain Gauss-Seidel, or left to the collisions (kinetic energy"
         << " would have risen)" << nl
-        << "# decomposed runs: cpuMax: the most CPU time of one processor"
-        << " [s]; replicated: 1 when every processor resolved every parcel"
+        << "# decomposed runs: cpuMin, cpuMax: the least and the most CPU time"
+        << " of one processor [s]; replicated: 1 when every processor resolved every parcel"
         << " (the halo check rejected the step, or parallel replicated);"
         << nl
         << "# copies: copies of other processors' parcels held (all"
