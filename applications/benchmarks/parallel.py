@@ -103,7 +103,7 @@ def project(n1, cost, factor, H, N=1e6):
     within H of a cubic subdomain of side l = L/P^(1/3) (L the box of N
     parcels at 2 % solids): ((l + 2H)^3 - l^3)/l^3 of own, an upper bound
     for interior subdomains (scotch blocks are about cubes). H: the halo
-    width measured here (4 r + 4 s_max)."""
+    width of the model (2 r + 3 s_max, see haloExchange.H)."""
     L = (N*math.pi/6*dilute.D**3/dilute.PHI)**(1/3)
     rows = []
     for P in (16, 64, 256, 1024):
@@ -160,7 +160,7 @@ def main():
 
     for factor, cost in serialCost.items():
         s = vmax*dilute.DT*factor
-        H = 4*0.5*dilute.D + 4*s
+        H = 2*0.5*dilute.D + 2*1.5*s
         Lp, rows = project(n, cost, factor, H)
         print()
         print("Projection, 1e6 parcels (box %.3f m), step %g d: serial cost %.2f us per parcel-step "

@@ -144,6 +144,17 @@ public:
         if (!on) cache_.clear();
     }
 
+    //- The pairs (body, partner) of the step's resting contacts
+    std::vector<std::pair<int, int>> pairs() const
+    {
+        std::vector<std::pair<int, int>> p;
+        for (const RestingContact& c : contacts_)
+        {
+            if (c.partner >= 0) p.emplace_back(c.body, c.partner);
+        }
+        return p;
+    }
+
     //- Is the contact of body i with partner (image k) a resting contact
     //  (found as one at the start of this step)?
     bool isResting(int i, int partner, int k) const

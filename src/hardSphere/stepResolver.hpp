@@ -44,6 +44,7 @@
 #pragma once
 
 #include "contactPrediction.hpp"
+#include "eventClusters.hpp"
 #include "eventQueue.hpp"
 #include "eventResolution.hpp"
 #include "restingStep.hpp"
@@ -81,6 +82,7 @@ private:
     RestingStep resting_{scene_};
     StepStatistics stats_;
     std::vector<WallImpact>* impacts_ = nullptr;
+    std::vector<HistoryEntry> history_;   //!< when none is asked for
     ContactPrediction predict_{scene_, resting_, queue_};
     EventResolution resolveEvent_{scene_, stats_, impacts_};
 
@@ -281,7 +283,9 @@ public:
         scene_.restingFloor = rules::restingPrecision*settings.restingSpeed;
         impacts_ = impacts;
         stats_ = StepStatistics();
-        if (scene_.history) scene_.history->clear();
+        std::vector<HistoryEntry>* const asked = scene_.history;
+        scene_.history = asked ? asked : &history_;
+        scene_.history->clear();
         if (scene_.counted && scene_.counted->size() != bodies.size())
         {
             throw InputError("counted bodies: one flag per body needed");
@@ -324,6 +328,8 @@ public:
             runSinglePass();
         }
         finish(bodies, outcomes);
+        stats_.largestCluster = largestCluster(*scene_.history, resting_.pairs(), n);
+        scene_.history = asked;
         scene_.settings = nullptr;
         impacts_ = nullptr;
         return stats_;

@@ -151,6 +151,8 @@ struct StepStatistics
     long restingUnsolved = 0;     //!< solutions the guard left to the collisions
     long settled = 0;             //!< bounce series ended within the step
     int maxEventsOfOneBody = 0;
+    int largestCluster = 0;       //!< bodies joined by the step's pair
+                                  //   collisions and resting contacts
     double energyDissipated = 0;  //!< kinetic, translational + rotational
 
     StepStatistics& operator+=(const StepStatistics& s)
@@ -167,6 +169,7 @@ struct StepStatistics
         restingUnsolved += s.restingUnsolved;
         settled += s.settled;
         maxEventsOfOneBody = std::max(maxEventsOfOneBody, s.maxEventsOfOneBody);
+        largestCluster = std::max(largestCluster, s.largestCluster);
         energyDissipated += s.energyDissipated;
         return *this;
     }

@@ -346,6 +346,10 @@ class TrajectoryCollision
             labelList& bodyOf
         ) const;
 
+        //- Every processor resolves every parcel of bodies_ (the first
+        //  predictions shared between them)
+        hardSphere::StepStatistics resolveShared(const scalar dt) const;
+
         //- This processor resolves its own parcels with copies of those
         //  within reach (haloExchange.H); false when the check rejects
         //  the step (then nothing is changed but figures)

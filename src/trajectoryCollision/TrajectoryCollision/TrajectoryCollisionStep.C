@@ -81,28 +81,53 @@ Foam::TrajectoryCollision<CloudType>::resolveReplicated
     const label nMine = nRecords<packedParcel>(packed);
     const label myStart = gatherBodies(packed, bodies_);
     const label n = bodies_.size();
-    std::vector<label> order(n);
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [this](label i, label j)
+    bodyOf.setSize(nMine);
+    auto byId = [](const hardSphere::Body& x, const hardSphere::Body& y)
     {
-        return bodies_[i].id < bodies_[j].id;
+        return x.id < y.id;
+    };
+    if (std::is_sorted(bodies_.begin(), bodies_.end(), byId))
+    {
+        forAll(bodyOf, k)
+        {
+            bodyOf[k] = myStart + k;
+        }
+        return resolveShared(dt);
+    }
+    std::vector<std::pair<hardSphere::BodyId, label>> order(n);
+    for (label i = 0; i < n; ++i)
+    {
+        order[i] = {bodies_[i].id, i};
+    }
+    std::sort(order.begin(), order.end(), [](const auto& x, const auto& y)
+    {
+        return x.first < y.first;
     });
     std::vector<hardSphere::Body> sorted(n);
     labelList position(n);
     for (label k = 0; k < n; ++k)
     {
-        sorted[k] = bodies_[order[k]];
-        position[order[k]] = k;
+        sorted[k] = bodies_[order[k].second];
+        position[order[k].second] = k;
     }
     bodies_.swap(sorted);
-    bodyOf.setSize(nMine);
     forAll(bodyOf, k)
     {
         bodyOf[k] = position[myStart + k];
     }
+    return resolveShared(dt);
+}
+
+
+template<class CloudType>
+::hardSphere::StepStatistics
+Foam::TrajectoryCollision<CloudType>::resolveShared(const scalar dt) const
+{
+    using namespace trajectoryCollisionDetail;
 
     // In parallel, each processor predicts the first contacts of its slice
     // of the bodies, and the predictions are exchanged
+    const label n = bodies_.size();
     hardSphere::StepResolver::Share share;
     share.first = label(n*Pstream::myProcNo()/Pstream::nProcs());
     share.last = label(n*(Pstream::myProcNo() + 1)/Pstream::nProcs());
@@ -216,7 +241,14 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
 {
     using namespace trajectoryCollisionDetail;
 
-    // The model's own cost: CPU time of this thread, from here to the end
+    // The model's own cost: CPU time of this thread, from here to the end.
+    // Decomposed, the processors first meet (a reduction): the time one
+    // waits for the others' tracking is not the model's.
+    if (Pstream::parRun())
+    {
+        label meet = 0;
+        reduce(meet, sumOp<label>());
+    }
     const scalar cpuStart = threadCpuTime();
 
     // nSubCycles() is const in the base class, but the step is resolved

@@ -423,8 +423,11 @@ void Foam::trajectoryCollisionDetail::sumOverProcessors(hardSphere::StepStatisti
     });
     reduce(counts, sumOp<labelList>());
     label most = s.maxEventsOfOneBody, sweeps = s.restingSweeps;
+    label cluster = s.largestCluster;
     reduce(most, maxOp<label>());
     reduce(sweeps, maxOp<label>());
+    reduce(cluster, maxOp<label>());
+    s.largestCluster = cluster;
     reduce(s.energyDissipated, sumOp<scalar>());
     s.pairCollisions = counts[0];
     s.wallCollisions = counts[1];

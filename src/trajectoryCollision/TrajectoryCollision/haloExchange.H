@@ -86,7 +86,8 @@ bool haloHolds
 );
 
 //- The step's counts summed over the processors (the largest of the
-//  largest); each processor counted its own parcels' events
+//  largest: events of one parcel, sweeps, cluster (its own parcels and
+//  copies)); each processor counted its own parcels' events
 void sumOverProcessors(hardSphere::StepStatistics& s);
 
 } // End namespace trajectoryCollisionDetail

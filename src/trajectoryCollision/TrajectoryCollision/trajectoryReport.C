@@ -63,7 +63,8 @@ std::vector<Foam::trajectoryReport::column> Foam::trajectoryReport::columns
         count("ownMin", p.ownMin),
         count("ownMax", p.ownMax),
         count("bytesMax", p.bytesMax),
-        count("tainted", p.tainted)
+        count("tainted", p.tainted),
+        count("cluster", s.largestCluster)
     };
 }
 
@@ -85,7 +86,8 @@ void Foam::trajectoryReport::logLine
         << ", overlap bias " << s.overlapBias
         << ", dissipated " << s.energyDissipated << " J"
         << ", wall overlaps " << s.wallOverlaps
-        << ", cpu " << 1e3*cpu << " ms";
+        << ", cpu " << 1e3*cpu << " ms"
+        << ", largest cluster " << s.largestCluster;
     if (resting)
     {
         Info<< ", resting " << s.restingContacts
@@ -156,6 +158,9 @@ void Foam::trajectoryReport::openFile(const std::vector<column>& cols)
         << " processors; copiesMax: most on one); ownMin, ownMax: own parcels"
         << " of one processor; bytesMax: most bytes one processor sent;"
         << " tainted: own parcels the halo check found tainted" << nl
+        << "# cluster: parcels in the largest cluster of the step (joined by"
+        << " its pair collisions and resting contacts; decomposed: on one"
+        << " processor, its own parcels and copies)" << nl
         << "#";
     for (const column& c : cols)
     {
