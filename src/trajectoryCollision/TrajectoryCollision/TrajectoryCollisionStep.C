@@ -151,7 +151,7 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
 
     haloStep h;
     buildHalo(packed, settings_.periodicShifts, dt, h);
-    bodies_ = h.bodies;
+    bodies_.swap(h.bodies);
 
     // The resting impulses carried to the next step, as they were, for a
     // step the check rejects
@@ -162,7 +162,7 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
     resolver_.observe(nullptr, nullptr);
 
     label tainted = 0;
-    bool holds = haloHolds(h, log, dt, tainted);
+    bool holds = haloHolds(h, bodies_, log, dt, tainted);
 
     // Resting contacts are solved together, network by network across
     // processors only by the replicated step

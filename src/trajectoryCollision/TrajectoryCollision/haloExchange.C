@@ -274,24 +274,33 @@ void Foam::trajectoryCollisionDetail::buildHalo
     const List<packedRecords> received = exchangeRecords(toProc, h.bytesSent);
     h.bytesSent += positionBytes;
 
-    // Own and copies, then in the order of identities
-    struct entry { hardSphere::Body body; label proc; label k; };
+    // Own and copies, then in the order of identities (keys sorted, each
+    // record unpacked once, into its place)
+    struct entry { hardSphere::BodyId id; label proc; label k; };
+    const label nMine = nRecords<packedParcel>(mine);
     std::vector<entry> all;
-    for (label i = 0; i < nRecords<packedParcel>(mine); ++i)
+    all.reserve(nMine);
+    auto idOf = [](const packedRecords& p, label k)
     {
-        all.push_back({unpack<packedParcel>(mine, i).body(), -1, i});
+        const packedParcel r = unpack<packedParcel>(p, k);
+        return hardSphere::BodyId{std::int64_t(r.origProc), std::int64_t(r.origId)};
+    };
+    for (label i = 0; i < nMine; ++i)
+    {
+        all.push_back({idOf(mine, i), -1, i});
     }
     forAll(received, proci)
     {
         for (label k = 0; k < nRecords<packedParcel>(received[proci]); ++k)
         {
-            all.push_back({unpack<packedParcel>(received[proci], k).body(), proci, k});
+            all.push_back({idOf(received[proci], k), proci, k});
         }
     }
-    std::sort(all.begin(), all.end(), [](const entry& a, const entry& b)
+    auto byId = [](const entry& a, const entry& b) { return a.id < b.id; };
+    if (!std::is_sorted(all.begin(), all.end(), byId))
     {
-        return a.body.id < b.body.id;
-    });
+        std::sort(all.begin(), all.end(), byId);
+    }
 
     const label n = all.size();
     h.bodies.resize(n);
@@ -302,22 +311,24 @@ void Foam::trajectoryCollisionDetail::buildHalo
     {
         h.receivedFrom[proci].setSize(nRecords<packedParcel>(received[proci]));
     }
-    labelList localOf(nRecords<packedParcel>(mine), -1);
+    labelList localOf(nMine, -1);
     for (label i = 0; i < n; ++i)
     {
-        h.bodies[i] = all[i].body;
-        if (all[i].proc < 0)
+        const entry& e = all[i];
+        if (e.proc < 0)
         {
+            h.bodies[i] = unpack<packedParcel>(mine, e.k).body();
             h.own[i] = 1;
-            h.packedIndex[i] = all[i].k;
-            localOf[all[i].k] = i;
+            h.packedIndex[i] = e.k;
+            localOf[e.k] = i;
         }
         else
         {
-            h.receivedFrom[all[i].proc][all[i].k] = i;
+            h.bodies[i] = unpack<packedParcel>(received[e.proc], e.k).body();
+            h.receivedFrom[e.proc][e.k] = i;
         }
     }
-    h.copies = n - nRecords<packedParcel>(mine);
+    h.copies = n - nMine;
     h.sentTo.setSize(Pstream::nProcs());
     forAll(needs, proci)
     {
@@ -330,12 +341,13 @@ void Foam::trajectoryCollisionDetail::buildHalo
 bool Foam::trajectoryCollisionDetail::haloHolds
 (
     haloStep& h,
+    const std::vector<hardSphere::Body>& bodies,
     const std::vector<hardSphere::HistoryEntry>& log,
     const scalar dt,
     label& tainted
 )
 {
-    const int n = h.bodies.size();
+    const int n = bodies.size();
     const hardSphere::BodyHistories local = hardSphere::BodyHistories::of(log, n);
 
     // The histories of the own parcels copied elsewhere, to where they went:
@@ -390,7 +402,7 @@ bool Foam::trajectoryCollisionDetail::haloHolds
     }
 
     std::vector<hardSphere::BodyId> ids(n);
-    for (int i = 0; i < n; ++i) ids[i] = h.bodies[i].id;
+    for (int i = 0; i < n; ++i) ids[i] = bodies[i].id;
     std::vector<double> taint;
     tainted = hardSphere::taintedOwnBodies(log, ids, h.own, owners, dt, taint);
 
@@ -399,12 +411,12 @@ bool Foam::trajectoryCollisionDetail::haloHolds
     for (int i = 0; i < n; ++i)
     {
         if (!h.own[i]) continue;
-        scalar speed = h.bodies[i].velocity.norm();
+        scalar speed = bodies[i].velocity.norm();
         for (int e = 0; e < local.size(i); ++e)
         {
             speed = max(speed, scalar(local.of(i)[e].velocity.norm()));
         }
-        travel = max(travel, speed*dt + 0.5*h.bodies[i].acceleration.norm()*sqr(dt));
+        travel = max(travel, speed*dt + 0.5*bodies[i].acceleration.norm()*sqr(dt));
     }
     label bad = tainted + (travel > h.reach);
     reduce(bad, sumOp<label>());

@@ -47,7 +47,7 @@ namespace trajectoryCollisionDetail
 //  copies of others', in the order of their identities
 struct haloStep
 {
-    std::vector<hardSphere::Body> bodies;
+    std::vector<hardSphere::Body> bodies;   //!< (may be moved out to resolve)
     std::vector<char> own;
     std::vector<label> packedIndex;    //!< own: index in the packed parcels
 
@@ -73,13 +73,15 @@ void buildHalo
     haloStep& h
 );
 
-//- After the step: is the decomposed step the whole scene's step? Sends
+//- After the step of bodies (the halo's, resolved): is the decomposed step
+//  the whole scene's step? Sends
 //  the histories of the copies to where they were copied, checks the
 //  copies received, and the speeds reached (reach). True on all
 //  processors, or false on all. tainted: own parcels found tainted here.
 bool haloHolds
 (
     haloStep& h,
+    const std::vector<hardSphere::Body>& bodies,
     const std::vector<hardSphere::HistoryEntry>& log,
     const scalar dt,
     label& tainted
