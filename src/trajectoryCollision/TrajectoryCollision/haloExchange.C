@@ -245,6 +245,73 @@ List<labelList> whoNeeds
 }
 
 
+//- The halo's bodies: own (mine) and copies (received from each
+//  processor), in the order of their identities (keys sorted, each record
+//  unpacked once, into its place)
+void placeBodies
+(
+    const packedRecords& mine,
+    const List<packedRecords>& received,
+    haloStep& h
+)
+{
+    struct entry { hardSphere::BodyId id; label proc; label k; };
+    const label nMine = nRecords<packedParcel>(mine);
+    std::vector<entry> all;
+    all.reserve(nMine);
+    // (a record's labels are origProc, origId: read in place)
+    const label nLabel = recordSize<packedParcel>().nLabel;
+    auto idOf = [nLabel](const packedRecords& p, label k)
+    {
+        return hardSphere::BodyId
+        {
+            std::int64_t(p.labels[nLabel*k]), std::int64_t(p.labels[nLabel*k + 1])
+        };
+    };
+    for (label i = 0; i < nMine; ++i)
+    {
+        all.push_back({idOf(mine, i), -1, i});
+    }
+    forAll(received, proci)
+    {
+        for (label k = 0; k < nRecords<packedParcel>(received[proci]); ++k)
+        {
+            all.push_back({idOf(received[proci], k), proci, k});
+        }
+    }
+    auto byId = [](const entry& a, const entry& b) { return a.id < b.id; };
+    if (!std::is_sorted(all.begin(), all.end(), byId))
+    {
+        std::sort(all.begin(), all.end(), byId);
+    }
+
+    const label n = all.size();
+    h.bodies.resize(n);
+    h.own.assign(n, 0);
+    h.packedIndex.assign(n, -1);
+    h.receivedFrom.setSize(Pstream::nProcs());
+    forAll(received, proci)
+    {
+        h.receivedFrom[proci].setSize(nRecords<packedParcel>(received[proci]));
+    }
+    for (label i = 0; i < n; ++i)
+    {
+        const entry& e = all[i];
+        if (e.proc < 0)
+        {
+            h.bodies[i] = unpack<packedParcel>(mine, e.k).body();
+            h.own[i] = 1;
+            h.packedIndex[i] = e.k;
+        }
+        else
+        {
+            h.bodies[i] = unpack<packedParcel>(received[e.proc], e.k).body();
+            h.receivedFrom[e.proc][e.k] = i;
+        }
+    }
+}
+
+
 } // End anonymous namespace
 
 
@@ -274,61 +341,14 @@ void Foam::trajectoryCollisionDetail::buildHalo
     const List<packedRecords> received = exchangeRecords(toProc, h.bytesSent);
     h.bytesSent += positionBytes;
 
-    // Own and copies, then in the order of identities (keys sorted, each
-    // record unpacked once, into its place)
-    struct entry { hardSphere::BodyId id; label proc; label k; };
+    placeBodies(mine, received, h);
     const label nMine = nRecords<packedParcel>(mine);
-    std::vector<entry> all;
-    all.reserve(nMine);
-    auto idOf = [](const packedRecords& p, label k)
-    {
-        const packedParcel r = unpack<packedParcel>(p, k);
-        return hardSphere::BodyId{std::int64_t(r.origProc), std::int64_t(r.origId)};
-    };
-    for (label i = 0; i < nMine; ++i)
-    {
-        all.push_back({idOf(mine, i), -1, i});
-    }
-    forAll(received, proci)
-    {
-        for (label k = 0; k < nRecords<packedParcel>(received[proci]); ++k)
-        {
-            all.push_back({idOf(received[proci], k), proci, k});
-        }
-    }
-    auto byId = [](const entry& a, const entry& b) { return a.id < b.id; };
-    if (!std::is_sorted(all.begin(), all.end(), byId))
-    {
-        std::sort(all.begin(), all.end(), byId);
-    }
-
-    const label n = all.size();
-    h.bodies.resize(n);
-    h.own.assign(n, 0);
-    h.packedIndex.assign(n, -1);
-    h.receivedFrom.setSize(Pstream::nProcs());
-    forAll(received, proci)
-    {
-        h.receivedFrom[proci].setSize(nRecords<packedParcel>(received[proci]));
-    }
     labelList localOf(nMine, -1);
-    for (label i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < h.own.size(); ++i)
     {
-        const entry& e = all[i];
-        if (e.proc < 0)
-        {
-            h.bodies[i] = unpack<packedParcel>(mine, e.k).body();
-            h.own[i] = 1;
-            h.packedIndex[i] = e.k;
-            localOf[e.k] = i;
-        }
-        else
-        {
-            h.bodies[i] = unpack<packedParcel>(received[e.proc], e.k).body();
-            h.receivedFrom[e.proc][e.k] = i;
-        }
+        if (h.own[i]) localOf[h.packedIndex[i]] = i;
     }
-    h.copies = n - nMine;
+    h.copies = label(h.bodies.size()) - nMine;
     h.sentTo.setSize(Pstream::nProcs());
     forAll(needs, proci)
     {

@@ -51,6 +51,8 @@ struct packedParcel
     vector acceleration;        //!< gravity with buoyancy, or zero
 
     //- The fields, in their packed order
+    //  (origProc and origId are the first two labels: haloExchange reads
+    //  them in place)
     template<class Record, class Visitor>
     static void visit(Record& r, Visitor& v)
     {
