@@ -425,8 +425,8 @@ class Decompositions(unittest.TestCase):
                                         % (n, method, interval, t))
                         worst = max(worst, d)
                     if n > 1:
-                        halo += len(re.findall(r", halo \(copies [1-9]", case.log))
-                        replicated += case.log.count(", replicated (")
+                        halo += len(re.findall(r", replicated 0, copies [1-9]", case.log))
+                        replicated += case.log.count(", replicated 1,")
         print("RESULT decompositions_%s max_difference=%g halo_steps=%d replicated_steps=%d"
               % (name, worst, halo, replicated))
         return halo, replicated

@@ -31,80 +31,86 @@ std::vector<Foam::trajectoryReport::column> Foam::trajectoryReport::columns
 ) const
 {
     const hardSphere::StepStatistics& t = totals_;
-    auto count = [](const char* name, long c) { return column{name, true, c, 0}; };
-    auto value = [](const char* name, scalar v) { return column{name, false, 0, v}; };
+    auto count = [](const char* name, long c, const char* label, shown when)
+    {
+        return column{name, true, c, 0, label, when, "", 1};
+    };
+    auto value = [](const char* name, scalar v, const char* label, shown when,
+                    const char* unit, scalar scale)
+    {
+        return column{name, false, 0, v, label, when, unit, scale};
+    };
+    const shown A = shown::always, N = shown::never, R = shown::resting;
+    const shown G = shown::gravity, P = shown::parallel;
     return
     {
-        value("time", time_.value()),
-        count("pair", s.pairCollisions),
-        count("wall", s.wallCollisions),
-        count("maxEvents", s.maxEventsOfOneBody),
-        count("capped", s.cappedEvents),
-        count("tc", s.elasticByTC),
-        count("bias", s.overlapBias),
-        value("dissipated", s.energyDissipated),
-        count("wallOverlaps", s.wallOverlaps),
-        count("sumPair", t.pairCollisions),
-        count("sumWall", t.wallCollisions),
-        count("sumCapped", t.cappedEvents),
-        count("sumTc", t.elasticByTC),
-        count("sumBias", t.overlapBias),
-        value("sumDissipated", t.energyDissipated),
-        count("resting", s.restingContacts),
-        count("sweeps", s.restingSweeps),
-        value("cpu", cpu),
-        count("redone", s.restingRedone),
-        count("unsolved", s.restingUnsolved),
-        value("cpuMin", p.parallel ? p.cpuMin : cpu),
-        value("cpuMax", p.parallel ? p.cpuMax : cpu),
-        count("replicated", p.parallel && !p.halo),
-        count("copies", p.copies),
-        count("copiesMax", p.copiesMax),
-        count("ownMin", p.ownMin),
-        count("ownMax", p.ownMax),
-        count("bytesMax", p.bytesMax),
-        count("tainted", p.tainted),
-        count("cluster", s.largestCluster)
+        value("time", time_.value(), "", N, "", 1),
+        count("pair", s.pairCollisions, "pair", A),
+        count("wall", s.wallCollisions, "wall", A),
+        count("maxEvents", s.maxEventsOfOneBody, "most events of one parcel", A),
+        count("capped", s.cappedEvents, "capped", A),
+        count("tc", s.elasticByTC, "TC", A),
+        count("bias", s.overlapBias, "overlap bias", A),
+        value("dissipated", s.energyDissipated, "dissipated", A, " J", 1),
+        count("wallOverlaps", s.wallOverlaps, "wall overlaps", A),
+        count("sumPair", t.pairCollisions, "", N),
+        count("sumWall", t.wallCollisions, "", N),
+        count("sumCapped", t.cappedEvents, "", N),
+        count("sumTc", t.elasticByTC, "", N),
+        count("sumBias", t.overlapBias, "", N),
+        value("sumDissipated", t.energyDissipated, "", N, "", 1),
+        count("resting", s.restingContacts, "resting", R),
+        count("sweeps", s.restingSweeps, "sweeps", R),
+        value("cpu", cpu, "cpu", A, " ms", 1e3),
+        count("redone", s.restingRedone, "guard redone", R),
+        count("unsolved", s.restingUnsolved, "unsolved", R),
+        value("cpuMin", p.parallel ? p.cpuMin : cpu, "cpu min", P, " ms", 1e3),
+        value("cpuMax", p.parallel ? p.cpuMax : cpu, "cpu max", P, " ms", 1e3),
+        count("replicated", p.parallel && !p.halo, "replicated", P),
+        count("copies", p.copies, "copies", P),
+        count("copiesMax", p.copiesMax, "most copies", P),
+        count("ownMin", p.ownMin, "", N),
+        count("ownMax", p.ownMax, "", N),
+        count("bytesMax", p.bytesMax, "", N),
+        count("tainted", p.tainted, "tainted", P),
+        count("cluster", s.largestCluster, "largest cluster", A),
+        count("settled", s.settled, "settled", G)
     };
 }
 
 
 void Foam::trajectoryReport::logLine
 (
-    const hardSphere::StepStatistics& s,
-    const scalar cpu,
+    const std::vector<column>& cols,
     const bool resting,
     const bool gravity,
-    const parallelFigures& p
+    const bool parallel
 ) const
 {
-    Info<< "    trajectory: pair " << s.pairCollisions
-        << ", wall " << s.wallCollisions
-        << ", most events of one parcel " << s.maxEventsOfOneBody
-        << ", capped " << s.cappedEvents
-        << ", TC " << s.elasticByTC
-        << ", overlap bias " << s.overlapBias
-        << ", dissipated " << s.energyDissipated << " J"
-        << ", wall overlaps " << s.wallOverlaps
-        << ", cpu " << 1e3*cpu << " ms"
-        << ", largest cluster " << s.largestCluster;
-    if (resting)
+    Info<< "    trajectory:";
+    const char* separator = " ";
+    for (const column& c : cols)
     {
-        Info<< ", resting " << s.restingContacts
-            << " (sweeps " << s.restingSweeps
-            << ", guard redone " << s.restingRedone
-            << ", unsolved " << s.restingUnsolved << ')';
-    }
-    if (gravity)
-    {
-        Info<< ", settled " << s.settled;
-    }
-    if (p.parallel)
-    {
-        Info<< ", cpu max " << 1e3*p.cpuMax << " ms, "
-            << (p.halo ? "halo" : "replicated")
-            << " (copies " << p.copies << ", most " << p.copiesMax
-            << ", tainted " << p.tainted << ')';
+        const bool show =
+            c.when == shown::always
+         || (c.when == shown::resting && resting)
+         || (c.when == shown::gravity && gravity)
+         || (c.when == shown::parallel && parallel);
+        if (!show)
+        {
+            continue;
+        }
+        Info<< separator << c.label << ' ';
+        if (c.isCount)
+        {
+            Info<< c.count;
+        }
+        else
+        {
+            Info<< c.logScale*c.value;
+        }
+        Info<< c.unit;
+        separator = ", ";
     }
     Info<< nl;
 }
@@ -160,7 +166,8 @@ void Foam::trajectoryReport::openFile(const std::vector<column>& cols)
         << " tainted: own parcels the halo check found tainted" << nl
         << "# cluster: parcels in the largest cluster of the step (joined by"
         << " its pair collisions and resting contacts; decomposed: on one"
-        << " processor, its own parcels and copies)" << nl
+        << " processor, its own parcels and copies);"
+        << " settled: bounce series that ended in the step" << nl
         << "#";
     for (const column& c : cols)
     {
@@ -182,13 +189,13 @@ void Foam::trajectoryReport::write
 )
 {
     totals_ += step;
-    logLine(step, cpu, resting, gravity, parallel);
+    const std::vector<column> cols(columns(step, cpu, parallel));
+    logLine(cols, resting, gravity, parallel.parallel);
 
     if (!Pstream::master())
     {
         return;
     }
-    const std::vector<column> cols(columns(step, cpu, parallel));
     if (!filePtr_.valid())
     {
         openFile(cols);

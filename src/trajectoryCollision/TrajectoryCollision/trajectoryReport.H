@@ -72,16 +72,25 @@ class trajectoryReport
 
     // Private Member Functions
 
-        //- One column of collisions.dat: a count, or a real value
+        //- When a column is in the log line
+        enum class shown { always, never, resting, gravity, parallel };
+
+        //- One column of collisions.dat: a count, or a real value; in the
+        //  log line (when shown) as "label value unit", the value times
+        //  logScale
         struct column
         {
             const char* name;
             bool isCount;
             long count;
             scalar value;
+            const char* label;
+            shown when;
+            const char* unit;
+            scalar logScale;
         };
 
-        //- The columns of a row, in their order
+        //- The columns of a row, in their order (the log line's order too)
         std::vector<column> columns
         (
             const hardSphere::StepStatistics& step,
@@ -89,14 +98,15 @@ class trajectoryReport
             const parallelFigures& parallel
         ) const;
 
-        //- Log the step's line
+        //- Log the step's line from the columns (the resting ones when
+        //  resting contacts are on, settled under gravity, the parallel
+        //  ones in a decomposed run)
         void logLine
         (
-            const hardSphere::StepStatistics& step,
-            const scalar cpu,
+            const std::vector<column>& cols,
             const bool resting,
             const bool gravity,
-            const parallelFigures& parallel
+            const bool parallel
         ) const;
 
         //- Open collisions.dat on the master and write its header
