@@ -81,6 +81,45 @@ class ParallelSerial(unittest.TestCase):
         self.assertGreater(serial[dt][10].U[0], 0.5)
         self.assertLess(serial[dt][0].U[0], 0)
 
+    def test_erosionAcrossBoundaries(self):
+        """Floor impacts right at the slab boundaries, each on a face of the
+        rank next to the parcel's (the centre crosses the boundary in the
+        step before the impact), with the three erosion models: the impact and erosion fields of 2 and 4
+        ranks are the serial ones face by face (1e-12 of the largest), the
+        decomposed steps resolved by the halo."""
+        from trajectoryCase import read_patch_values
+        dt, v = 1e-4, 1.0
+        parcels = []
+        for k, xb in enumerate((0.025, 0.05, 0.075)):
+            for side in (-1, 1):
+                for j in range(3):
+                    # the floor reached at 0.4..0.7 of the step, after the
+                    # centre crossed x = xb: the face hit is the other rank's
+                    parcels.append(Parcel((xb + side * 0.01 * R,
+                                           0.015 + 0.025 * j + 0.008 * k + (0.004 if side > 0 else 0),
+                                           R + v * dt * (0.4 + 0.1 * k + 0.05 * j)),
+                                          (-side * 0.7 * v, 0.1 * j, -v), d=2 * R))
+        coeffs = dict(self.coeffs, erosion={"patches": ["walls"],
+                                            "models": ["finnie", "oka", "ecrc"]})
+        names = ["kinematicCloud" + f for f in ("Impacts", "ErosionFinnie", "ErosionOka",
+                                               "ErosionECRC")]
+        fields = {}
+        for n in (1, 2, 4):
+            case = BoxCase(os.path.join(WORK, "Parallel_erosion%d" % n), deltaT=dt, endTime=3 * dt,
+                           cells=(20, 20, 20), coeffs=coeffs)
+            case.run(parcels, nProcs=n)
+            fields[n] = {f: read_patch_values(case.path, 3 * dt, f, "walls") for f in names}
+            if n > 1:
+                self.assertEqual(case.log.count(", replicated 1,"), 0)
+                self.assertGreater(case.log.count(", replicated 0,"), 0)
+        self.assertEqual(sum(fields[1][names[0]]), len(parcels))   # every one hit the floor
+        for n in (2, 4):
+            for f in names:
+                scale = max(abs(v) for v in fields[1][f])
+                self.assertGreater(scale, 0, f)
+                worst = max(abs(a - b) for a, b in zip(fields[1][f], fields[n][f]))
+                self.assertLessEqual(worst, 1e-12 * scale, "%s on %d ranks" % (f, n))
+
     def test_gas2000(self):
         """2000 spheres, 0.1 s: collision count and kinetic-energy history
         of 2 ranks within 1% of serial."""

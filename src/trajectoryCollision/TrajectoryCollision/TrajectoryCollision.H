@@ -372,6 +372,10 @@ class TrajectoryCollision
             const scalar dt
         ) const;
 
+        //- Accumulate the step's wall impacts into the erosion fields (on
+        //  each face's processor; halo: the step was decomposed)
+        void accumulateErosion(const bool halo) const;
+
         //- Resolve this step's collisions and set U, f, angularMomentum
         void resolveStep() const;
 

@@ -237,6 +237,33 @@ void Foam::TrajectoryCollision<CloudType>::handBack
 
 
 template<class CloudType>
+void Foam::TrajectoryCollision<CloudType>::accumulateErosion
+(
+    const bool halo
+) const
+{
+    if (!erosion_->active())
+    {
+        return;
+    }
+    // Each face's processor accumulates its impacts: replicated, every
+    // processor has them all; with the halo, the own parcels' impacts on
+    // other processors' faces go there
+    erosion_->accumulate(impacts_, bodies_, wallFaces_);
+    if (halo)
+    {
+        std::vector<hardSphere::WallImpact> theirs;
+        std::vector<hardSphere::Body> theirBodies;
+        trajectoryCollisionDetail::exchangeImpacts
+        (
+            impacts_, bodies_, wallFaces_, theirs, theirBodies
+        );
+        erosion_->accumulate(theirs, theirBodies, wallFaces_);
+    }
+}
+
+
+template<class CloudType>
 void Foam::TrajectoryCollision<CloudType>::resolveStep() const
 {
     using namespace trajectoryCollisionDetail;
@@ -284,22 +311,19 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
 
     // Decomposed: each processor its own parcels with copies of those
     // within reach, where the check holds; otherwise every processor the
-    // whole step (erosion needs every impact on the face's processor)
+    // whole step
     parallelFigures figures;
     figures.parallel = Pstream::parRun();
     labelList bodyOf;
     hardSphere::StepStatistics stats;
     figures.halo =
-        figures.parallel && coeffs_.halo && !erosion_->active()
+        figures.parallel && coeffs_.halo
      && resolveHalo(dt, packed, bodyOf, stats, figures);
     if (!figures.halo)
     {
         stats = resolveReplicated(dt, packed, bodyOf);
-        if (erosion_->active())
-        {
-            erosion_->accumulate(impacts_, bodies_, wallFaces_);
-        }
     }
+    accumulateErosion(figures.halo);
     figures.ownMin = figures.ownMax = local.size();
     reduce(figures.ownMin, minOp<label>());
     reduce(figures.ownMax, maxOp<label>());

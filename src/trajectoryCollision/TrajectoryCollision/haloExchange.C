@@ -76,30 +76,6 @@ void haloWidth(const packedRecords& mine, const scalar dt, haloStep& h)
     h.reach = haloMargin*s;
 }
 
-//- Send records to processors (toProc[proci]) and receive theirs
-List<packedRecords> exchangeRecords(const List<packedRecords>& toProc, label& bytes)
-{
-    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
-    bytes = 0;
-    forAll(toProc, proci)
-    {
-        if (proci == Pstream::myProcNo() || toProc[proci].labels.empty()) continue;
-        UOPstream os(proci, buffers);
-        os << toProc[proci].scalars << toProc[proci].labels;
-        bytes += toProc[proci].scalars.byteSize() + toProc[proci].labels.byteSize();
-    }
-    labelList sizes;
-    buffers.finishedSends(sizes);
-    List<packedRecords> received(Pstream::nProcs());
-    forAll(sizes, proci)
-    {
-        if (proci == Pstream::myProcNo() || sizes[proci] == 0) continue;
-        UIPstream is(proci, buffers);
-        is >> received[proci].scalars >> received[proci].labels;
-    }
-    return received;
-}
-
 //- Points in cells of size h (a hash grid): which lie within H of x along
 //  every axis (H <= h)?
 class pointGrid
@@ -441,38 +417,6 @@ bool Foam::trajectoryCollisionDetail::haloHolds
     label bad = tainted + (travel > h.reach);
     reduce(bad, sumOp<label>());
     return bad == 0;
-}
-
-
-void Foam::trajectoryCollisionDetail::sumOverProcessors(hardSphere::StepStatistics& s)
-{
-    labelList counts
-    ({
-        label(s.pairCollisions), label(s.wallCollisions), label(s.cappedEvents),
-        label(s.elasticByTC), label(s.overlapBias), label(s.wallOverlaps),
-        label(s.restingContacts), label(s.restingRedone),
-        label(s.restingUnsolved), label(s.settled)
-    });
-    reduce(counts, sumOp<labelList>());
-    label most = s.maxEventsOfOneBody, sweeps = s.restingSweeps;
-    label cluster = s.largestCluster;
-    reduce(most, maxOp<label>());
-    reduce(sweeps, maxOp<label>());
-    reduce(cluster, maxOp<label>());
-    s.largestCluster = cluster;
-    reduce(s.energyDissipated, sumOp<scalar>());
-    s.pairCollisions = counts[0];
-    s.wallCollisions = counts[1];
-    s.cappedEvents = counts[2];
-    s.elasticByTC = counts[3];
-    s.overlapBias = counts[4];
-    s.wallOverlaps = counts[5];
-    s.restingContacts = counts[6];
-    s.restingRedone = counts[7];
-    s.restingUnsolved = counts[8];
-    s.settled = counts[9];
-    s.maxEventsOfOneBody = most;
-    s.restingSweeps = sweeps;
 }
 
 

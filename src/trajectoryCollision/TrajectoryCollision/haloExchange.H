@@ -87,11 +87,6 @@ bool haloHolds
     label& tainted
 );
 
-//- The step's counts summed over the processors (the largest of the
-//  largest: events of one parcel, sweeps, cluster (its own parcels and
-//  copies)); each processor counted its own parcels' events
-void sumOverProcessors(hardSphere::StepStatistics& s);
-
 } // End namespace trajectoryCollisionDetail
 } // End namespace Foam
 

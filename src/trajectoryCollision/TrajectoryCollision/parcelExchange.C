@@ -7,6 +7,42 @@
 #include "foamEigen.H"
 #include "Pstream.H"
 #include "PstreamReduceOps.H"
+#include "PstreamBuffers.H"
+#include "UIPstream.H"
+#include "UOPstream.H"
+
+namespace
+{
+
+using namespace Foam;
+using namespace Foam::trajectoryCollisionDetail;
+
+//- A wall impact on another processor's face, as it travels
+struct packedImpact
+{
+    label face = -1;
+    scalar time = 0;
+    hardSphere::Vector velocity = hardSphere::Vector::Zero();
+    hardSphere::Vector normal = hardSphere::Vector::Zero();
+    scalar mass = 0;
+    scalar particles = 1;
+    scalar wallRadius = 0;
+
+    template<class Record, class Visitor>
+    static void visit(Record& r, Visitor& v)
+    {
+        v(r.face);
+        v(r.time);
+        v(r.velocity);
+        v(r.normal);
+        v(r.mass);
+        v(r.particles);
+        v(r.wallRadius);
+    }
+};
+
+} // End anonymous namespace
+
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -144,6 +180,118 @@ void Foam::trajectoryCollisionDetail::exchangePredictions
     label count = wallOverlaps;
     reduce(count, sumOp<label>());
     wallOverlaps = count;
+}
+
+
+Foam::List<Foam::trajectoryCollisionDetail::packedRecords>
+Foam::trajectoryCollisionDetail::exchangeRecords
+(
+    const List<packedRecords>& toProc,
+    label& bytes
+)
+{
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    bytes = 0;
+    forAll(toProc, proci)
+    {
+        if (proci == Pstream::myProcNo() || toProc[proci].labels.empty()) continue;
+        UOPstream os(proci, buffers);
+        os << toProc[proci].scalars << toProc[proci].labels;
+        bytes += toProc[proci].scalars.byteSize() + toProc[proci].labels.byteSize();
+    }
+    labelList sizes;
+    buffers.finishedSends(sizes);
+    List<packedRecords> received(Pstream::nProcs());
+    forAll(sizes, proci)
+    {
+        if (proci == Pstream::myProcNo() || sizes[proci] == 0) continue;
+        UIPstream is(proci, buffers);
+        is >> received[proci].scalars >> received[proci].labels;
+    }
+    return received;
+}
+
+
+void Foam::trajectoryCollisionDetail::exchangeImpacts
+(
+    const std::vector<hardSphere::WallImpact>& impacts,
+    const std::vector<hardSphere::Body>& bodies,
+    const trajectoryWallFaces& faces,
+    std::vector<hardSphere::WallImpact>& received,
+    std::vector<hardSphere::Body>& receivedBodies
+)
+{
+    List<DynamicList<packedImpact>> toSend(Pstream::nProcs());
+    for (const hardSphere::WallImpact& i : impacts)
+    {
+        const label proci = faces.processorOf(i.face);
+        if (proci == Pstream::myProcNo()) continue;
+        const hardSphere::Body& b = bodies[i.body];
+        toSend[proci].append
+        ({
+            label(i.face), i.time, i.velocity, i.normal, b.mass, b.particles,
+            b.wallRadius > 0 ? b.wallRadius : b.radius
+        });
+    }
+    List<packedRecords> toProc(Pstream::nProcs());
+    forAll(toSend, proci)
+    {
+        setSize<packedImpact>(toProc[proci], toSend[proci].size());
+        forAll(toSend[proci], k) pack(toSend[proci][k], toProc[proci], k);
+    }
+    label bytes = 0;
+    const List<packedRecords> theirs = exchangeRecords(toProc, bytes);
+
+    received.clear();
+    receivedBodies.clear();
+    for (const packedRecords& r : theirs)
+    {
+        for (label k = 0; k < nRecords<packedImpact>(r); ++k)
+        {
+            const packedImpact i = unpack<packedImpact>(r, k);
+            hardSphere::Body b;
+            b.mass = i.mass;
+            b.particles = i.particles;
+            b.radius = b.wallRadius = i.wallRadius;
+            received.push_back
+            (
+                {int(receivedBodies.size()), int(i.face), i.time, i.velocity, i.normal}
+            );
+            receivedBodies.push_back(b);
+        }
+    }
+}
+
+
+void Foam::trajectoryCollisionDetail::sumOverProcessors(hardSphere::StepStatistics& s)
+{
+    labelList counts
+    ({
+        label(s.pairCollisions), label(s.wallCollisions), label(s.cappedEvents),
+        label(s.elasticByTC), label(s.overlapBias), label(s.wallOverlaps),
+        label(s.restingContacts), label(s.restingRedone),
+        label(s.restingUnsolved), label(s.settled)
+    });
+    reduce(counts, sumOp<labelList>());
+    label most = s.maxEventsOfOneBody, sweeps = s.restingSweeps;
+    label cluster = s.largestCluster;
+    reduce(most, maxOp<label>());
+    reduce(sweeps, maxOp<label>());
+    reduce(cluster, maxOp<label>());
+    s.largestCluster = cluster;
+    reduce(s.energyDissipated, sumOp<scalar>());
+    s.pairCollisions = counts[0];
+    s.wallCollisions = counts[1];
+    s.cappedEvents = counts[2];
+    s.elasticByTC = counts[3];
+    s.overlapBias = counts[4];
+    s.wallOverlaps = counts[5];
+    s.restingContacts = counts[6];
+    s.restingRedone = counts[7];
+    s.restingUnsolved = counts[8];
+    s.settled = counts[9];
+    s.maxEventsOfOneBody = most;
+    s.restingSweeps = sweeps;
 }
 
 

@@ -3,11 +3,12 @@
   library (v1912). See TrajectoryCollision.H.
 
 Description
-    The exchange between the processors: every processor resolves the whole
-    step, so each sends its parcels to all the others (packedParcel, one
-    record a parcel), and each predicts the first contacts of its own
-    parcels and sends them to all the others (packedEvent, one record an
-    event).
+    The records that travel between the processors and their exchanges: a
+    parcel (packedParcel), a first prediction (packedEvent); every
+    processor's records to all (a replicated step: all parcels, the shared
+    first predictions), records point to point (the halo's, haloExchange.H),
+    wall impacts to the processor of their face, and the step's counts
+    summed over the processors.
 
     A record travels as two fields, its scalars and its labels (labels as
     labels: exact for any value of a 32- or 64-bit label). Its fields and
@@ -26,6 +27,7 @@ SourceFiles
 #include "labelField.H"
 #include "vector.H"
 #include "stepResolver.hpp"
+#include "trajectoryWallFaces.H"
 
 #include <type_traits>
 
@@ -243,6 +245,32 @@ struct packedEvent
         std::vector<hardSphere::StepResolver::Event>& events,
         long& wallOverlaps
     );
+
+    //- Send toProc[proci] to each other processor that has records for
+    //  it, and receive what the others send (point to point; bytes: sent)
+    List<packedRecords> exchangeRecords
+    (
+        const List<packedRecords>& toProc,
+        label& bytes
+    );
+
+    //- The wall impacts of this processor's parcels (impacts, on bodies) on
+    //  other processors' faces, sent to those processors; the impacts of theirs
+    //  on this processor's faces received, with the bodies they refer to
+    //  (their mass, particles and wall radius)
+    void exchangeImpacts
+    (
+        const std::vector<hardSphere::WallImpact>& impacts,
+        const std::vector<hardSphere::Body>& bodies,
+        const trajectoryWallFaces& faces,
+        std::vector<hardSphere::WallImpact>& received,
+        std::vector<hardSphere::Body>& receivedBodies
+    );
+
+    //- The step's counts summed over the processors (the largest of the
+    //  largest: events of one parcel, sweeps, cluster (its own parcels and
+    //  copies)); each processor counted its own parcels' events
+    void sumOverProcessors(hardSphere::StepStatistics& s);
 
 } // End namespace trajectoryCollisionDetail
 } // End namespace Foam

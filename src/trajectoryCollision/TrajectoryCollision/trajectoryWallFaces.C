@@ -91,11 +91,12 @@ std::vector<::hardSphere::WallFace> Foam::trajectoryWallFaces::gather
     Pstream::gatherList(allLaws);
     Pstream::scatterList(allLaws);
 
-    myFaceStart_ = 0;
-    for (label proci = 0; proci < Pstream::myProcNo(); ++proci)
+    faceStarts_.setSize(Pstream::nProcs() + 1, 0);
+    forAll(allSizes, proci)
     {
-        myFaceStart_ += allSizes[proci].size();
+        faceStarts_[proci + 1] = faceStarts_[proci] + allSizes[proci].size();
     }
+    myFaceStart_ = faceStarts_[Pstream::myProcNo()];
 
     std::vector<hardSphere::WallFace> faces;
     forAll(allSizes, proci)

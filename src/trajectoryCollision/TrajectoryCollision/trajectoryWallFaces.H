@@ -25,6 +25,8 @@ SourceFiles
 #include "Pair.H"
 #include "stepResolver.hpp"
 
+#include <algorithm>
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
@@ -40,6 +42,9 @@ class trajectoryWallFaces
 
         //- Index of this processor's first face in the global list
         label myFaceStart_;
+
+        //- Index of each processor's first face (and, last, the total)
+        labelList faceStarts_;
 
         //- (patch, patch face) of each of this processor's faces
         List<Pair<label>> myFaces_;
@@ -81,6 +86,16 @@ public:
         //  symmetry plane (the sphere surface bounces off it with its walls
         //  entry's law)?
         static bool handled(const polyPatch& pp);
+
+        //- The processor whose face this face of the global list is
+        label processorOf(const label globalFace) const
+        {
+            return label
+            (
+                std::upper_bound(faceStarts_.begin(), faceStarts_.end(), globalFace)
+              - faceStarts_.begin()
+            ) - 1;
+        }
 
         //- (patch, patch face) of a face of the global list, or nullptr if
         //  it is another processor's
