@@ -26,6 +26,28 @@ discharge, ~1 h for the stock 5 s.
 Run with: cmake -S . -B build -DTC_LONG_TESTS=ON && ./Alltest -L long
 (TC_HOPPER_DISCHARGE=5 ./Alltest -L long compares at the stock end, 5 s,
 ~1 h; any stored time from 0.2 s may be given)
+
+Decomposed: TC_HOPPER_NPROCS=N (default 1: serial, as above) runs the fill
+and the discharge on N ranks instead: the variant's set-up (its Allrun
+without the serial hopperRun), then for each stage blockMesh (discharge:
+then 0.orig -> 0 and mapFields from the fill's reconstructed end, as
+hopperRun), decomposePar into N slabs across the hopper's width (simple,
+n (N 1 1), x), mpirun --oversubscribe -np N ... -parallel, reconstructPar.
+The model runs with its default, parallel halo (steps with resting contacts
+are resolved replicated). Checked as serially (the run ends; no speed above
+free fall at any written time of the discharge; nothing through a wall or
+outside the bounding box; the discharged count within 25% of the stored
+pairCollision figure), plus: no parcel lost (all of the positions file at
+the fill's end; parcels in the cloud + escaped = those at the discharge's
+start in every step of its log) and every decomposed step of both stages
+resolved halo or replicated. Printed: a second RESULT line with the
+largest cluster (maximum over the run of the log's "largest cluster N"),
+the most wall overlaps of a step, and the steps resolved halo and
+replicated (from the log lines' "..., halo (copies ..." or
+"..., replicated (copies ..."), per stage. Neither is a pass criterion.
+E.g. TC_HOPPER_NPROCS=2 TC_HOPPER_DISCHARGE=0.2 ./Alltest -L long, or
+directly: cd tests/solver && TC_HOPPER_NPROCS=2 TC_HOPPER_DISCHARGE=0.2 \
+    python3 -m unittest -v test_hopper
 """
 
 import math
@@ -61,6 +83,10 @@ DISCHARGE = float(os.environ.get("TC_HOPPER_DISCHARGE", "0.5"))
 if round(DISCHARGE, 1) not in PAIR_COLLISION_ESCAPED:
     raise SystemExit("TC_HOPPER_DISCHARGE = %s: pairCollision's figure is stored for %s s"
                      % (DISCHARGE, sorted(PAIR_COLLISION_ESCAPED)))
+# ranks of the fill and the discharge (1: serial, the tutorial's Allrun)
+NPROCS = int(os.environ.get("TC_HOPPER_NPROCS", "1"))
+if NPROCS < 1:
+    raise SystemExit("TC_HOPPER_NPROCS = %d: give 1 (serial) or more ranks" % NPROCS)
 HEIGHT = 0.5          # hopper top [m] (blockMeshDict, convertToMeters 1e-3)
 BOTTOM = -0.0779423   # the collection box below the orifice (hopperEmptying)
 WIDTH = 0.3
@@ -85,7 +111,134 @@ def escapedByTime(log):
     return counts
 
 
+def modelSteps(log):
+    """The trajectory model's step lines of a solver log: (largest cluster,
+    wall overlaps, "halo"/"replicated"/None) of each step."""
+    steps = []
+    for line in log.splitlines():
+        if not line.lstrip().startswith("trajectory: pair"):
+            continue
+        m = re.search(r"largest cluster (\d+)", line)
+        w = re.search(r"wall overlaps (\d+)", line)
+        how = re.search(r", (halo|replicated) \(copies [^()]*\)\s*$", line)
+        steps.append((int(m.group(1)) if m else None, int(w.group(1)) if w else None,
+                      how.group(1) if how else None))
+    return steps
+
+
+def parcelsAndEscaped(log):
+    """(parcels in the cloud, escaped through the outlet) of each step of a
+    solver log."""
+    out, n, previous = [], None, ""
+    for line in log.splitlines():
+        m = re.match(r"^\s*Current number of parcels\s*=\s*(\d+)", line)
+        if m:
+            n = int(m.group(1))
+        m = re.search(r"- escape\s*=\s*(\d+)", line)
+        if m and n is not None and "system" in previous:
+            out.append((n, int(m.group(1))))
+            n = None
+        previous = line
+    return out
+
+
+def decomposeParDict(case, nProcs):
+    """nProcs slabs across the hopper's width (x), as the stock
+    decomposeParDict (simple, 4 x 1 x 1) with nProcs."""
+    with open(os.path.join(case, "system", "decomposeParDict"), "w") as f:
+        f.write("FoamFile\n{\n    version 2.0;\n    format ascii;\n"
+                "    class dictionary;\n    object decomposeParDict;\n}\n\n"
+                "numberOfSubdomains %d;\n\nmethod simple;\n\n"
+                "coeffs\n{\n    n (%d 1 1);\n}\n" % (nProcs, nProcs))
+
+
+def runLogged(case, args, logName):
+    """Run args in case into log.<logName> (as RunFunctions' runApplication);
+    (exit code, log text)."""
+    with open(os.path.join(case, "log." + logName), "w") as log:
+        r = subprocess.run(args, cwd=case, stdout=log, stderr=subprocess.STDOUT)
+    with open(os.path.join(case, "log." + logName)) as log:
+        return r.returncode, log.read()
+
+
 class HopperDischarge(unittest.TestCase):
+    def runDecomposed(self, work, env):
+        """The trajectory variant's Allrun -short with both stages run on
+        NPROCS ranks (see the module's docstring)."""
+        variant = os.path.join(work, "trajectory")
+        with open(os.path.join(variant, "Allrun")) as f:
+            allrun = f.read()
+        setup, n = re.subn(r"(?m)^hopperRun\s*$", "", allrun)
+        self.assertEqual(n, 1, "trajectory/Allrun: no hopperRun line")
+        with open(os.path.join(variant, "Allsetup"), "w") as f:
+            f.write(setup)
+        os.chmod(os.path.join(variant, "Allsetup"), 0o755)
+        r = subprocess.run([os.path.join(variant, "Allsetup"), "-short"],
+                           capture_output=True, text=True, env=env)
+        self.assertEqual(r.returncode, 0, r.stdout[-2000:] + r.stderr[-2000:])
+        logs = {}
+        for stage in ("hopperInitialState", "hopperEmptying"):
+            case = os.path.join(variant, stage)
+            steps = [(["blockMesh"], "blockMesh")]
+            if stage == "hopperEmptying":
+                steps += [(["mapFields", "../hopperInitialState", "-sourceTime", "latestTime"],
+                           "mapFields")]
+            steps += [(["decomposePar", "-force"], "decomposePar"),
+                      (["mpirun", "--oversubscribe", "-np", str(NPROCS),
+                        "icoUncoupledKinematicParcelFoam", "-parallel"], LOG[4:]),
+                      (["reconstructPar"], "reconstructPar")]
+            if stage == "hopperEmptying":
+                shutil.rmtree(os.path.join(case, "0"), ignore_errors=True)
+                shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
+            decomposeParDict(case, NPROCS)
+            for args, logName in steps:
+                rc, text = runLogged(case, args, logName)
+                self.assertEqual(rc, 0, "%s: %s failed:\n%s" % (stage, " ".join(args), text[-3000:]))
+            with open(os.path.join(case, LOG)) as f:
+                logs[stage] = f.read()
+        return logs
+
+    def checkDecomposed(self, work, logs, outside):
+        """What the decomposed run adds to the serial checks: nothing lost,
+        every step resolved halo or replicated; the largest cluster and the
+        halo/replicated counts printed (before any check)."""
+        variant = os.path.join(work, "trajectory")
+        with open(os.path.join(variant, "hopperInitialState", "constant",
+                               "kinematicCloudPositions")) as f:
+            injected = sum(1 for line in f if re.match(r"^\s*\(\s*\S+\s+\S+\s+\S+\s*\)", line))
+        stages = ("hopperInitialState", "hopperEmptying")
+        steps = {stage: modelSteps(logs[stage]) for stage in stages}
+        counts = {stage: parcelsAndEscaped(logs[stage]) for stage in stages}
+        fields, clusters = [], []
+        for stage in stages:
+            how = [x[2] for x in steps[stage]]
+            c = [x[0] for x in steps[stage] if x[0] is not None]
+            w = [x[1] for x in steps[stage] if x[1] is not None]
+            clusters += c
+            fields.append("%s:steps=%d,halo=%d,replicated=%d,largestCluster=%s,wallOverlapsMax=%s"
+                          % (stage, len(how), how.count("halo"), how.count("replicated"),
+                             max(c) if c else "none", max(w) if w else "none"))
+        print("RESULT hopperDecomposed nProcs=%d largestCluster=%s outside=%d injected=%d %s"
+              % (NPROCS, max(clusters) if clusters else "none", outside, injected,
+                 " ".join(fields)))
+        for stage in stages:
+            log = logs[stage]
+            self.assertRegex(log, r"(?m)^End\s*$", stage)
+            self.assertNotIn("FOAM FATAL", log, stage)
+            self.assertTrue(steps[stage], stage + ": no trajectory step lines")
+            self.assertEqual([x[2] for x in steps[stage]].count(None), 0,
+                             stage + ": steps neither halo nor replicated")
+            self.assertTrue(all(x[0] is not None for x in steps[stage]),
+                            stage + ": steps without largest cluster")
+            self.assertTrue(counts[stage], stage + ": no parcel counts in the log")
+        n, e = counts["hopperInitialState"][-1]
+        self.assertEqual(n + e, injected, "fill: parcels at its end + escaped")
+        total = sum(counts["hopperEmptying"][0])
+        self.assertEqual(total, injected, "discharge: parcels + escaped at its start")
+        lost = [(k, n, e) for k, (n, e) in enumerate(counts["hopperEmptying"]) if n + e != total]
+        self.assertEqual(lost, [], "discharge: steps (index, parcels, escaped) "
+                         "with parcels + escaped != %d" % total)
+
     def test_shortFillAndDischarge(self):
         work = os.path.join(WORK, "Hopper")
         if os.path.exists(work):
@@ -98,9 +251,12 @@ class HopperDischarge(unittest.TestCase):
         # the discharge written every 0.05 s: the speeds are checked there
         env = dict(os.environ, HOPPER_SHORT_FILL=str(FILL), HOPPER_SHORT_EMPTY=str(DISCHARGE),
                    HOPPER_SHORT_WRITE=str(WRITE))
-        r = subprocess.run([os.path.join(work, "trajectory", "Allrun"), "-short"],
-                           capture_output=True, text=True, env=env)
-        self.assertEqual(r.returncode, 0, r.stdout[-2000:] + r.stderr[-2000:])
+        if NPROCS > 1:
+            logs = self.runDecomposed(work, env)
+        else:
+            r = subprocess.run([os.path.join(work, "trajectory", "Allrun"), "-short"],
+                               capture_output=True, text=True, env=env)
+            self.assertEqual(r.returncode, 0, r.stdout[-2000:] + r.stderr[-2000:])
         case = os.path.join(work, "trajectory", "hopperEmptying")
         with open(os.path.join(case, LOG)) as f:
             log = f.read()
@@ -131,6 +287,8 @@ class HopperDischarge(unittest.TestCase):
               % (",".join("%g:%d" % (t, escaped[t]) for t in sorted(escaped)),
                  ",".join("%g:%s" % (t, PAIR_COLLISION_ESCAPED[t]) for t in sorted(PAIR_COLLISION_ESCAPED)),
                  n, vmax, freeFall))
+        if NPROCS > 1:
+            self.checkDecomposed(work, logs, outside)
         self.assertEqual(outside, 0)
         self.assertLess(vmax, freeFall)
         self.assertLessEqual(abs(final - stock), 0.25 * stock)
