@@ -161,6 +161,54 @@ def runLogged(case, args, logName):
         return r.returncode, log.read()
 
 
+def listSize(path):
+    """Size of the list in an ascii OpenFOAM field file (after its header)."""
+    with open(path) as f:
+        text = f.read()
+    body = text[text.index("}", text.index("FoamFile")) + 1:]
+    body = re.sub(r"//[^\n]*", "", body)
+    return int(re.search(r"(?m)^\s*(\d+)\s*(\(|\{|$)", body).group(1))
+
+
+def emptyCollisionRecords(fill, case, nProcs):
+    """Give the decomposed discharge's parcels the stock collision records
+    (collisionRecords*, one list per parcel, read by the colliding parcel)
+    that reconstructPar of v1912 leaves out of the fill's reconstructed end,
+    so that mapFields and decomposePar have none to pass on: the trajectory
+    model keeps none (the fill's decomposed ends hold only empty lists:
+    checked), so each processor's parcels get empty ones, as the serial
+    mapFields passes on. The records' files found: their names."""
+    kc = os.path.join("lagrangian", "kinematicCloud")
+    latest = max((d for d in os.listdir(os.path.join(fill, "processor0"))
+                  if re.match(r"^[0-9.eE+-]+$", d)), key=float)
+    records = {}
+    for proc in range(nProcs):
+        where = os.path.join(fill, "processor%d" % proc, latest, kc)
+        for name in sorted(os.listdir(where)):
+            if not name.startswith("collisionRecords"):
+                continue
+            with open(os.path.join(where, name)) as f:
+                text = f.read()
+            body = re.sub(r"//[^\n]*", "", text[text.index("}", text.index("FoamFile")) + 1:])
+            if re.sub(r"\s", "", body) != "%d(%s)" % (listSize(os.path.join(where, name)),
+                                                    "0()" * listSize(os.path.join(where, name))):
+                raise AssertionError("fill: %s of processor%d holds records" % (name, proc))
+            records[name] = text[:text.index("}", text.index("FoamFile")) + 1]
+    for proc in range(nProcs):
+        where = os.path.join(case, "processor%d" % proc, "0", kc)
+        if not os.path.exists(os.path.join(where, "origId")):
+            continue
+        n = listSize(os.path.join(where, "origId"))
+        for name, header in records.items():
+            if os.path.exists(os.path.join(where, name)):
+                continue
+            header = re.sub(r'(?m)^(\s*location\s+)"[^"]*";', r'\1"0/lagrangian/kinematicCloud";',
+                            header)
+            with open(os.path.join(where, name), "w") as f:
+                f.write(header + "\n\n%d\n(\n%s)\n" % (n, "0()\n" * n))
+    return sorted(records)
+
+
 class HopperDischarge(unittest.TestCase):
     def runDecomposed(self, work, env):
         """The trajectory variant's Allrun -short with both stages run on
@@ -192,6 +240,10 @@ class HopperDischarge(unittest.TestCase):
                 shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
             decomposeParDict(case, NPROCS)
             for args, logName in steps:
+                if args[0] == "mpirun" and stage == "hopperEmptying":
+                    self.assertTrue(emptyCollisionRecords(
+                        os.path.join(variant, "hopperInitialState"), case, NPROCS),
+                        "fill: no collisionRecords in its processors' end")
                 rc, text = runLogged(case, args, logName)
                 self.assertEqual(rc, 0, "%s: %s failed:\n%s" % (stage, " ".join(args), text[-3000:]))
             with open(os.path.join(case, LOG)) as f:
