@@ -33,6 +33,10 @@ without the serial hopperRun), then for each stage blockMesh (discharge:
 then 0.orig -> 0 and mapFields from the fill's reconstructed end, as
 hopperRun), decomposePar into N slabs across the hopper's width (simple,
 n (N 1 1), x), mpirun --oversubscribe -np N ... -parallel, reconstructPar.
+(v1912's reconstructPar leaves the stock collision records, collisionRecords*
+of the colliding parcel, out of the fill's end, so mapFields passes none on
+and the discharge could not start: its processors get empty ones, as the
+fill's processors hold, checked, and as the serial mapFields passes on.)
 The model runs with its default, parallel halo (steps with resting contacts
 are resolved replicated). Checked as serially (the run ends; no speed above
 free fall at any written time of the discharge; nothing through a wall or
@@ -44,7 +48,7 @@ resolved halo or replicated. Printed: a second RESULT line with the
 largest cluster (maximum over the run of the log's "largest cluster N"),
 the most wall overlaps of a step, and the steps resolved halo and
 replicated (from the log lines' "..., halo (copies ..." or
-"..., replicated (copies ..."), per stage. Neither is a pass criterion.
+"..., replicated (copies ..."), per stage: reported, not checked.
 E.g. TC_HOPPER_NPROCS=2 TC_HOPPER_DISCHARGE=0.2 ./Alltest -L long, or
 directly: cd tests/solver && TC_HOPPER_NPROCS=2 TC_HOPPER_DISCHARGE=0.2 \
     python3 -m unittest -v test_hopper
