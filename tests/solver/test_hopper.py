@@ -47,8 +47,8 @@ start in every step of its log) and every decomposed step of both stages
 resolved halo or replicated. Printed: a second RESULT line with the
 largest cluster (maximum over the run of the log's "largest cluster N"),
 the most wall overlaps of a step, and the steps resolved halo and
-replicated (from the log lines' "..., halo (copies ..." or
-"..., replicated (copies ..."), per stage: reported, not checked.
+replicated (from the log lines' "..., replicated 0, copies ..." or
+"..., replicated 1, copies ..."), per stage: reported, not checked.
 E.g. TC_HOPPER_NPROCS=2 TC_HOPPER_DISCHARGE=0.2 ./Alltest -L long, or
 directly: cd tests/solver && TC_HOPPER_NPROCS=2 TC_HOPPER_DISCHARGE=0.2 \
     python3 -m unittest -v test_hopper
@@ -124,9 +124,9 @@ def modelSteps(log):
             continue
         m = re.search(r"largest cluster (\d+)", line)
         w = re.search(r"wall overlaps (\d+)", line)
-        how = re.search(r", (halo|replicated) \(copies [^()]*\)\s*$", line)
+        how = re.search(r", replicated ([01]), copies ", line)
         steps.append((int(m.group(1)) if m else None, int(w.group(1)) if w else None,
-                      how.group(1) if how else None))
+                      ("halo", "replicated")[int(how.group(1))] if how else None))
     return steps
 
 

@@ -253,6 +253,7 @@ Foam::TrajectoryCollision<CloudType>::TrajectoryCollision
     sorted_(false),
     loggedMinScale_(GREAT),
     loggedMaxScale_(-GREAT),
+    haloPause_(0),
     cloudsChecked_(false)
 {
     setPeriodicShifts();
@@ -282,6 +283,7 @@ Foam::TrajectoryCollision<CloudType>::TrajectoryCollision
     sorted_(false),
     loggedMinScale_(GREAT),
     loggedMaxScale_(-GREAT),
+    haloPause_(0),
     cloudsChecked_(false)
 {
     // As stock pairCollision: a copy is refused. The model owns registered

@@ -275,6 +275,11 @@ class TrajectoryCollision
         //- Extremes of d_p/d of the cloud logged so far
         mutable scalar loggedMinScale_, loggedMaxScale_;
 
+        //- Steps left before the halo is tried again: a step with resting
+        //  contacts is resolved replicated, and a bed keeps them, so the
+        //  next steps go replicated at once (the answer is the same)
+        mutable label haloPause_;
+
         //- Have the other clouds on the mesh been looked for (first step)?
         mutable bool cloudsChecked_;
 

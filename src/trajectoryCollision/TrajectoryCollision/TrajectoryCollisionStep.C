@@ -169,6 +169,10 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
     label resting = stats.restingContacts;
     reduce(resting, sumOp<label>());
     holds = holds && resting == 0;
+    if (resting > 0)
+    {
+        haloPause_ = 10;
+    }
 
     figures.copies = h.copies;
     figures.copiesMax = h.copies;
@@ -316,9 +320,9 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
     figures.parallel = Pstream::parRun();
     labelList bodyOf;
     hardSphere::StepStatistics stats;
-    figures.halo =
-        figures.parallel && coeffs_.halo
-     && resolveHalo(dt, packed, bodyOf, stats, figures);
+    const bool tryHalo = figures.parallel && coeffs_.halo && haloPause_ == 0;
+    haloPause_ = max(haloPause_ - 1, label(0));
+    figures.halo = tryHalo && resolveHalo(dt, packed, bodyOf, stats, figures);
     if (!figures.halo)
     {
         stats = resolveReplicated(dt, packed, bodyOf);
