@@ -106,9 +106,12 @@ inline double firstDifference
 //  each copy its owner's history (owners: the copy's local index and its
 //  entries). Returns their count; taint[i] is the time from which body i's
 //  path is not known to be true (infinity: it is).
+//  (local: the log by body, BodyHistories::of(log, n), when the caller has
+//  it already)
 inline long taintedOwnBodies
 (
     const std::vector<HistoryEntry>& log,
+    const BodyHistories& local,
     const std::vector<BodyId>& ids,
     const std::vector<char>& own,
     const std::vector<std::pair<int, std::vector<HistoryEntry>>>& owners,
@@ -119,7 +122,6 @@ inline long taintedOwnBodies
     constexpr double never = std::numeric_limits<double>::infinity();
     const int n = ids.size();
     taint.assign(n, never);
-    const BodyHistories local = BodyHistories::of(log, n);
 
     std::map<BodyId, int> index;
     auto indexOf = [&](const BodyId& id)
@@ -167,6 +169,22 @@ inline long taintedOwnBodies
     long count = 0;
     for (int i = 0; i < n; ++i) count += own[i] && taint[i] != never;
     return count;
+}
+
+inline long taintedOwnBodies
+(
+    const std::vector<HistoryEntry>& log,
+    const std::vector<BodyId>& ids,
+    const std::vector<char>& own,
+    const std::vector<std::pair<int, std::vector<HistoryEntry>>>& owners,
+    double dt,
+    std::vector<double>& taint
+)
+{
+    return taintedOwnBodies
+    (
+        log, BodyHistories::of(log, int(ids.size())), ids, own, owners, dt, taint
+    );
 }
 
 } // namespace hardSphere

@@ -400,7 +400,7 @@ bool Foam::trajectoryCollisionDetail::haloHolds
     std::vector<hardSphere::BodyId> ids(n);
     for (int i = 0; i < n; ++i) ids[i] = bodies[i].id;
     std::vector<double> taint;
-    tainted = hardSphere::taintedOwnBodies(log, ids, h.own, owners, dt, taint);
+    tainted = hardSphere::taintedOwnBodies(log, local, ids, h.own, owners, dt, taint);
 
     // The farthest an own parcel went: within the halo's allowance?
     scalar travel = 0;
