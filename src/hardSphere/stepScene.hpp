@@ -16,6 +16,24 @@
 
 namespace hardSphere {
 
+//- The periodic images of a body: sums of -1, 0, +1 times each periodic
+//  translation (the first: zero)
+inline std::vector<Vector> periodicImages(const std::vector<Vector>& periodic)
+{
+    std::vector<Vector> shifts(1, Vector::Zero());
+    for (const Vector& T : periodic)
+    {
+        requireFinite(T, "periodic shift");
+        const std::size_t n = shifts.size();
+        for (std::size_t k = 0; k < n; ++k)
+        {
+            shifts.push_back(shifts[k] + T);
+            shifts.push_back(shifts[k] - T);
+        }
+    }
+    return shifts;
+}
+
 struct StepScene
 {
     std::vector<BodyState> states;
@@ -93,17 +111,7 @@ struct StepScene
     //- All images: sums of -1, 0, +1 times each periodic shift
     void setImages(const std::vector<Vector>& periodic)
     {
-        shifts.assign(1, Vector::Zero());
-        for (const Vector& T : periodic)
-        {
-            requireFinite(T, "periodic shift");
-            const std::size_t n = shifts.size();
-            for (std::size_t k = 0; k < n; ++k)
-            {
-                shifts.push_back(shifts[k] + T);
-                shifts.push_back(shifts[k] - T);
-            }
-        }
+        shifts = periodicImages(periodic);
     }
 
     //- The image k' of a body seen from its partner's image k: shift -shift_k

@@ -39,22 +39,6 @@ struct packedHistory
     }
 };
 
-//- All sums of -1, 0, +1 times each periodic translation
-std::vector<hardSphere::Vector> images(const std::vector<hardSphere::Vector>& periodic)
-{
-    std::vector<hardSphere::Vector> shifts(1, hardSphere::Vector::Zero());
-    for (const hardSphere::Vector& T : periodic)
-    {
-        const std::size_t n = shifts.size();
-        for (std::size_t k = 0; k < n; ++k)
-        {
-            shifts.push_back(shifts[k] + T);
-            shifts.push_back(shifts[k] - T);
-        }
-    }
-    return shifts;
-}
-
 //- The halo's allowance for parcels that speed up in the step: a parcel
 //  may travel this many times the longest path of the step's start
 static const scalar haloMargin = 1.5;
@@ -166,7 +150,7 @@ List<labelList> whoNeeds
     auto upper = [&](label q) { return hardSphere::Vector(boxes[q][3], boxes[q][4], boxes[q][5]); };
 
     // My parcels (by any image) within H of each neighbour's box, to it
-    const std::vector<hardSphere::Vector> shifts = images(periodic);
+    const std::vector<hardSphere::Vector> shifts = hardSphere::periodicImages(periodic);
     List<packedRecords> toProc(Pstream::nProcs());
     forAll(boxes, q)
     {
