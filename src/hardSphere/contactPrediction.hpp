@@ -113,7 +113,7 @@ class ContactPrediction
         const double size = a.acceleration.norm();
         std::optional<WallTouch> best;
         int bestFace = -1;
-        scene_.faceGrid.query(scene_.sweptBox(i), [&](int f)
+        scene_.queryFaces(scene_.sweptBox(i), [&](int f)
         {
             const auto touch = wallContact(
                 scene_.faces[f], x, v, a.acceleration, a.wallRadius, scene_.dt - now);

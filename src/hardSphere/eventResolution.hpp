@@ -211,7 +211,7 @@ class EventResolution
             ++stats_->wallCollisions;
             if (impacts_ && scene_.counts(e.body))
             {
-                impacts_->push_back({e.body, f, e.time, impactVelocity, e.normal});
+                impacts_->push_back({e.body, face.id, e.time, impactVelocity, e.normal});
             }
         }
         if (settles)

@@ -84,7 +84,7 @@ class RestingStep
             );
         });
 
-        scene_.faceGrid.query(near, [&](int f)
+        scene_.queryFaces(near, [&](int f)
         {
             const WallFace& face = scene_.faces[f];
             if ((a.position - face.centre).dot(face.normal) <= 0) return;
@@ -223,7 +223,7 @@ public:
             find(i);
         }
         begin_.back() = contacts_.size();
-        cache_.warmStart(contacts_, scene_.states);
+        cache_.warmStart(contacts_, scene_.states, scene_.faces);
         const RestingSolution solution = solveRestingContacts
         (
             contacts_,
@@ -237,7 +237,7 @@ public:
         stats.restingRedone = solution.plain;
         stats.restingUnsolved = solution.unsolved;
         stats.energyDissipated += solution.energyDissipated;
-        cache_.carry(contacts_, scene_.states);
+        cache_.carry(contacts_, scene_.states, scene_.faces);
         for (BodyState& s : scene_.states)
         {
             if (s.acceleration == Vector::Zero())

@@ -243,6 +243,19 @@ public:
 
     const std::vector<WallFace>& walls() const { return scene_.faces; }
 
+    //- The faces held cover region (every face that overlaps it is among
+    //  walls()); null: every face is held. The steps then note whether a
+    //  body's search went beyond it (leftWallRegion).
+    void setWallRegion(const Box* region)
+    {
+        scene_.wallRegionLimited = region != nullptr;
+        if (region) scene_.wallRegion = *region;
+    }
+
+    //- Did the last step search for faces beyond the wall region? Its
+    //  outcome may then have missed a face: resolve it again with more.
+    bool leftWallRegion() const { return scene_.wallRegionLeft; }
+
     //- The resting impulses carried to the next step (warm start): read
     //  out to be written, put back at a restart
     WarmStartCache& carried() { return resting_.carried(); }
@@ -283,6 +296,7 @@ public:
         scene_.restingFloor = rules::restingPrecision*settings.restingSpeed;
         impacts_ = impacts;
         stats_ = StepStatistics();
+        scene_.wallRegionLeft = false;
         std::vector<HistoryEntry>* const asked = scene_.history;
         scene_.history = asked ? asked : &history_;
         scene_.history->clear();

@@ -64,6 +64,33 @@ struct StepScene
     //  the resting speed)
     double restingFloor = 0;
 
+    //- Where the faces are known: a resolver that holds only the faces
+    //  near its bodies (a decomposed step) is given the region they cover
+    //  (all faces that overlap it are held; unlimited: every face), and a
+    //  search of faces beyond it is noted, so that the step can be
+    //  resolved again with more faces.
+    bool wallRegionLimited = false;
+    Box wallRegion;
+    mutable bool wallRegionLeft = false;
+
+    //- Visit every face f whose box overlaps box (and possibly others)
+    template<class Visit>
+    void queryFaces(const Box& box, Visit&& visit) const
+    {
+        if
+        (
+            wallRegionLimited
+         && !(
+                (box.lower.array() >= wallRegion.lower.array()).all()
+             && (box.upper.array() <= wallRegion.upper.array()).all()
+            )
+        )
+        {
+            wallRegionLeft = true;
+        }
+        faceGrid.query(box, std::forward<Visit>(visit));
+    }
+
     //- The box of body i's path over the rest of the step
     Box sweptBox(int i) const
     {
@@ -95,7 +122,7 @@ struct StepScene
         box.grow(r);
         const double limit = (1 - tolerance)*r;
         bool inside = false;
-        faceGrid.query(box, [&](int f)
+        queryFaces(box, [&](int f)
         {
             const WallFace& face = faces[f];
             // the distance to the polygon is at least that to its plane

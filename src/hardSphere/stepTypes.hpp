@@ -110,7 +110,7 @@ struct StepSettings
 struct WallImpact
 {
     int body;
-    int face;
+    std::int64_t face;        //!< the face's identity (WallFace::id)
     double time;              //!< within the step
     Vector velocity;          //!< impact velocity relative to the wall
     Vector normal;            //!< from the body's centre to the wall

@@ -12,6 +12,7 @@
 
 #include "bodyState.hpp"
 #include "restingContacts.hpp"
+#include "wallFace.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -23,7 +24,8 @@
 namespace hardSphere {
 
 //- The key of a resting contact: a pair (first < second, face -1) or a
-//  body against a wall face (second without identity, face >= 0), and the
+//  body against a wall face (second without identity, face: the face's
+//  identity, WallFace::id, >= 0), and the
 //  second's periodic image
 struct ContactKey
 {
@@ -94,14 +96,16 @@ class WarmStartCache
     static std::optional<std::pair<ContactKey, double>> keyOf
     (
         const RestingContact& c,
-        const std::vector<BodyState>& states
+        const std::vector<BodyState>& states,
+        const std::vector<WallFace>& faces
     )
     {
         const BodyId a = states[c.body].id;
         if (!a.valid()) return std::nullopt;
         if (c.wall())
         {
-            return std::make_pair(ContactKey{a, BodyId{}, -1 - c.partner, c.image}, 1.0);
+            const std::int64_t face = faces[-1 - c.partner].id;
+            return std::make_pair(ContactKey{a, BodyId{}, face, c.image}, 1.0);
         }
         const BodyId b = states[c.partner].id;
         if (!b.valid()) return std::nullopt;
@@ -150,13 +154,14 @@ public:
     void warmStart
     (
         std::vector<RestingContact>& contacts,
-        const std::vector<BodyState>& states
+        const std::vector<BodyState>& states,
+        const std::vector<WallFace>& faces
     ) const
     {
         if (carried_.empty()) return;
         for (RestingContact& c : contacts)
         {
-            const auto key = keyOf(c, states);
+            const auto key = keyOf(c, states, faces);
             if (!key) continue;
             const auto found = carried_.find(key->first);
             if (found == carried_.end()) continue;
@@ -172,14 +177,15 @@ public:
     void carry
     (
         const std::vector<RestingContact>& contacts,
-        const std::vector<BodyState>& states
+        const std::vector<BodyState>& states,
+        const std::vector<WallFace>& faces
     )
     {
         carried_.clear();
         for (const RestingContact& c : contacts)
         {
             if (!(c.normalImpulse > 0)) continue;
-            if (const auto key = keyOf(c, states))
+            if (const auto key = keyOf(c, states, faces))
             {
                 carried_[key->first] =
                     {c.normalImpulse, key->second*c.tangentImpulse};

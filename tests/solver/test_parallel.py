@@ -441,7 +441,10 @@ class Decompositions(unittest.TestCase):
     Scenes: the boundary scene (pairs, a cradle and wall impacts on the
     slab boundaries) and a gas of 200 spheres under gravity with walls for
     100 steps. The halo must carry the decomposed steps (copies held, the
-    check passing in most steps)."""
+    check passing in most steps). No rank holds every wall face: on 4
+    slabs the most wall faces one rank held in a step is below the total
+    (each holds those near its parcels; a random layout spreads a rank's
+    parcels over the whole box, so there it may hold them all)."""
 
     coeffs = {"e": 0.9, "mu": 0.3, "walls": {"walls": {"e": 0.8, "mu": 0.2}}}
 
@@ -466,8 +469,14 @@ class Decompositions(unittest.TestCase):
                     if n > 1:
                         halo += len(re.findall(r", replicated 0, copies [1-9]", case.log))
                         replicated += case.log.count(", replicated 1,")
+                    if n == 4 and method == "simple":
+                        total = int(re.search(r"trajectory wall faces: (\d+)", case.log).group(1))
+                        held = max(int(m) for m in re.findall(r"most wall faces (\d+)", case.log))
+                        self.assertLess(held, total, "a rank held every wall face")
+                        faces = "%d_of_%d" % (held, total)
         print("RESULT decompositions_%s max_difference=%g halo_steps=%d replicated_steps=%d"
-              % (name, worst, halo, replicated))
+              " most_wall_faces_held_on_4_slabs=%s"
+              % (name, worst, halo, replicated, faces))
         return halo, replicated
 
     def test_boundaryScene(self):

@@ -365,6 +365,46 @@ TEST(StepResolver, EmptyStepAndRestingBodies)
     EXPECT_EQ(out[0].displacement, Vector::Zero());
 }
 
+TEST(StepResolver, SearchBeyondTheWallRegionIsNoted)
+{
+    // A resolver that holds only the faces near its bodies (a decomposed
+    // step) is told the region they cover: a body whose path reaches
+    // beyond it is noted (its step is resolved again with more faces), a
+    // body whose path stays inside is not, and an unlimited resolver
+    // notes nothing. The outcome inside is the one with every face held.
+    const double r = 0.01, dt = 1e-3;
+    StepResolver resolver;
+    resolver.setWalls(boxWalls(Vector::Zero(), Vector::Constant(1)));
+    Box region;
+    region.include(Vector::Constant(0.3));
+    region.include(Vector::Constant(0.7));
+    resolver.setWallRegion(&region);
+    std::vector<BodyOutcome> out;
+    const StepSettings settings = settingsWith(0.5, 0.3);
+
+    // inside: |v| dt = 0.01 from the centre, r = 0.01
+    std::vector<Body> inside = {makeBody(Vector::Constant(0.5), Vector(10, 0, 0), r)};
+    resolver.resolve(inside, dt, settings, out);
+    EXPECT_FALSE(resolver.leftWallRegion());
+    EXPECT_NEAR(out[0].displacement.x(), 10*dt, 1e-15);
+
+    // reaching beyond x = 0.7 within the step
+    std::vector<Body> leaving = {makeBody(Vector(0.69, 0.5, 0.5), Vector(10, 0, 0), r)};
+    resolver.resolve(leaving, dt, settings, out);
+    EXPECT_TRUE(resolver.leftWallRegion());
+
+    // the note is the last step's only
+    resolver.resolve(inside, dt, settings, out);
+    EXPECT_FALSE(resolver.leftWallRegion());
+
+    // every face held: nothing noted, and the body near a wall bounces
+    resolver.setWallRegion(nullptr);
+    std::vector<Body> atWall = {makeBody(Vector(1 - r - 0.005, 0.5, 0.5), Vector(10, 0, 0), r)};
+    const StepStatistics stats = resolver.resolve(atWall, dt, settings, out);
+    EXPECT_FALSE(resolver.leftWallRegion());
+    EXPECT_EQ(stats.wallCollisions, 1);
+}
+
 TEST(StepResolver, TouchingLatticeWithRoundOffDoesNotChatter)
 {
     // A touching lattice falling together, with relative velocities and

@@ -84,7 +84,8 @@ void Foam::TrajectoryCollision<CloudType>::keepAcrossRestart(CloudType& owner)
                 {
                     ids.push_back({p.origProc(), p.origId()});
                 }
-            }
+            },
+            wallFaces_
         )
     );
     restart_->load();
@@ -257,7 +258,7 @@ Foam::TrajectoryCollision<CloudType>::TrajectoryCollision
     cloudsChecked_(false)
 {
     setPeriodicShifts();
-    coeffs_.log(gravity_, resolver_.walls().size());
+    coeffs_.log(gravity_, wallFaces_.nFaces());
     erosion_->log(owner.mesh().boundaryMesh());
     keepAcrossRestart(owner);
 }

@@ -183,7 +183,7 @@ SourceFiles
     trajectoryCoeffs.C          the dictionary, read and checked
     trajectoryRestart.C         resting impulses across a restart
     dictionaryChecks.H          keyword, switch and range checks
-    trajectoryWallFaces.C       the wall faces of all processors
+    trajectoryWallFaces.C       the wall faces held, near the parcels
     trajectoryErosion.C         erosion from the wall impacts
     parcelExchange.C            parcels and predictions between ranks
     trajectoryReport.C          the log line and collisions.dat
@@ -236,11 +236,13 @@ class TrajectoryCollision
         //  set in every step)
         mutable hardSphere::StepSettings settings_;
 
-        //- Resolver, holding the wall faces of all processors
+        //- Resolver, holding the wall faces near the bodies it resolves
         mutable hardSphere::StepResolver resolver_;
 
-        //- The wall faces, and where this processor's stand among them
-        trajectoryWallFaces wallFaces_;
+        //- The wall faces: which the resolver holds, and where this
+        //  processor's stand (mutable: decomposed, the faces held follow
+        //  the parcels)
+        mutable trajectoryWallFaces wallFaces_;
 
         //- Erosion from the wall impacts (inactive without its dictionary;
         //  mutable: accumulated in nSubCycles, const in the base class)
@@ -339,6 +341,16 @@ class TrajectoryCollision
         hardSphere::StepStatistics resolve
         (
             const scalar dt,
+            const hardSphere::StepResolver::Share* share
+        ) const;
+
+        //- resolve, with the wall faces near bodies_ held (replicated:
+        //  the same on every processor); resolved again with more faces
+        //  when a body's search went beyond them
+        hardSphere::StepStatistics resolveCovered
+        (
+            const scalar dt,
+            const bool replicated,
             const hardSphere::StepResolver::Share* share
         ) const;
 

@@ -33,6 +33,29 @@ inline scalar threadCpuTime()
     return t.tv_sec + 1e-9*t.tv_nsec;
 }
 
+//- The box the wall faces are searched in for bodies in a step of dt:
+//  each body's sphere (at walls or against bodies, the larger) over
+//  reach times its free path
+inline hardSphere::Box wallNeed
+(
+    const std::vector<hardSphere::Body>& bodies,
+    const scalar dt,
+    const scalar reach
+)
+{
+    hardSphere::Box need;
+    for (const hardSphere::Body& b : bodies)
+    {
+        const scalar path =
+            b.velocity.norm()*dt + 0.5*b.acceleration.norm()*sqr(dt);
+        hardSphere::Box box;
+        box.include(b.position);
+        box.grow(max(b.radius, b.wallRadius) + reach*path);
+        need.include(box);
+    }
+    return need;
+}
+
 } // End namespace trajectoryCollisionDetail
 } // End namespace Foam
 
@@ -63,6 +86,47 @@ template<class CloudType>
             << exit(FatalError);
     }
     return hardSphere::StepStatistics();
+}
+
+
+template<class CloudType>
+::hardSphere::StepStatistics
+Foam::TrajectoryCollision<CloudType>::resolveCovered
+(
+    const scalar dt,
+    const bool replicated,
+    const hardSphere::StepResolver::Share* share
+) const
+{
+    using namespace trajectoryCollisionDetail;
+
+    if (wallFaces_.holdsAll())
+    {
+        return resolve(dt, share);
+    }
+    // Twice each body's free path, then wider while a body's search goes
+    // beyond the faces held (collisions can speed a body up); at the last,
+    // every face
+    const hardSphere::WarmStartCache carried(resolver_.carried());
+    for (scalar reach = 2; ; reach *= 4)
+    {
+        if (reach > 128)
+        {
+            wallFaces_.holdAll(resolver_);
+        }
+        else
+        {
+            wallFaces_.cover(wallNeed(bodies_, dt, reach), replicated, resolver_);
+        }
+        const hardSphere::StepStatistics stats = resolve(dt, share);
+        label left = resolver_.leftWallRegion();
+        reduce(left, sumOp<label>());
+        if (left == 0)
+        {
+            return stats;
+        }
+        resolver_.carried() = carried;
+    }
 }
 
 
@@ -133,7 +197,7 @@ Foam::TrajectoryCollision<CloudType>::resolveShared(const scalar dt) const
     share.last = label(n*(Pstream::myProcNo() + 1)/Pstream::nProcs());
     share.exchange = exchangePredictions;
     resolver_.observe(nullptr, nullptr);
-    return resolve(dt, Pstream::parRun() ? &share : nullptr);
+    return resolveCovered(dt, true, Pstream::parRun() ? &share : nullptr);
 }
 
 
@@ -158,7 +222,7 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
     const hardSphere::WarmStartCache carried(resolver_.carried());
     std::vector<hardSphere::HistoryEntry> log;
     resolver_.observe(&h.own, &log);
-    stats = resolve(dt, nullptr);
+    stats = resolveCovered(dt, false, nullptr);
     resolver_.observe(nullptr, nullptr);
 
     label tainted = 0;
@@ -328,6 +392,8 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
         stats = resolveReplicated(dt, packed, bodyOf);
     }
     accumulateErosion(figures.halo);
+    figures.facesMax = wallFaces_.held();
+    reduce(figures.facesMax, maxOp<label>());
     figures.ownMin = figures.ownMax = local.size();
     reduce(figures.ownMin, minOp<label>());
     reduce(figures.ownMax, maxOp<label>());

@@ -72,6 +72,7 @@ std::vector<Foam::trajectoryReport::column> Foam::trajectoryReport::columns
         count("ownMin", p.ownMin, "", N),
         count("ownMax", p.ownMax, "", N),
         count("bytesMax", p.bytesMax, "", N),
+        count("facesMax", p.facesMax, "most wall faces", P),
         count("tainted", p.tainted, "tainted", P),
         count("cluster", s.largestCluster, "largest cluster", A),
         count("settled", s.settled, "settled", G)
@@ -163,6 +164,8 @@ void Foam::trajectoryReport::openFile(const std::vector<column>& cols)
         << "# copies: copies of other processors' parcels held (all"
         << " processors; copiesMax: most on one); ownMin, ownMax: own parcels"
         << " of one processor; bytesMax: most bytes one processor sent;"
+        << " facesMax: most wall faces one processor held (those near its"
+        << " parcels);"
         << " tainted: own parcels the halo check found tainted" << nl
         << "# cluster: parcels in the largest cluster of the step (joined by"
         << " its pair collisions and resting contacts; decomposed: on one"

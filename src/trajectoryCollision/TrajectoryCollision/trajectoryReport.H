@@ -44,6 +44,7 @@ struct parallelFigures
     label bytesMax = 0;      //!< most bytes one processor sent (copies and
                              //   their histories)
     label tainted = 0;       //!< own parcels the check found tainted
+    label facesMax = 0;      //!< most wall faces one processor held
     scalar cpuMin = 0;       //!< the model's CPU time, least of one processor
     scalar cpuMax = 0;       //!< the model's CPU time, most of one processor
 };

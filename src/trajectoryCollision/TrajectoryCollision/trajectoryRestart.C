@@ -36,26 +36,29 @@ namespace
         return centreKey(c.x(), c.y(), c.z());
     }
 
-    //- The wall face of contact r among faces: by its index when the face
-    //  there has its centre, else by its centre (byCentre built when first
-    //  needed); -1 when not found
+    //- The identity of contact r's wall face if it is one of own (this
+    //  processor's faces, identities start on): by its identity when the
+    //  face of that identity has its centre, else by its centre (byCentre
+    //  built when first needed); -1 when not found
     label findFace
     (
         const packedContact& r,
-        const std::vector<hardSphere::WallFace>& faces,
+        const std::vector<hardSphere::WallFace>& own,
+        const label start,
         std::map<centreKey, label>& byCentre
     )
     {
         const centreKey c(r.faceCentre.x(), r.faceCentre.y(), r.faceCentre.z());
-        if (r.face < label(faces.size()) && keyOf(faces[r.face].centre) == c)
+        const label local = r.face - start;
+        if (local >= 0 && local < label(own.size()) && keyOf(own[local].centre) == c)
         {
             return r.face;
         }
         if (byCentre.empty())
         {
-            for (label f = 0; f < label(faces.size()); ++f)
+            for (const hardSphere::WallFace& f : own)
             {
-                byCentre.emplace(keyOf(faces[f].centre), f);
+                byCentre.emplace(keyOf(f.centre), label(f.id));
             }
         }
         const auto found = byCentre.find(c);
@@ -71,7 +74,8 @@ Foam::trajectoryRestart::trajectoryRestart
     const polyMesh& mesh,
     const word& cloudName,
     hardSphere::StepResolver& resolver,
-    const localIdentities& local
+    const localIdentities& local,
+    const trajectoryWallFaces& faces
 )
 :
     regIOobject
@@ -87,7 +91,8 @@ Foam::trajectoryRestart::trajectoryRestart
         )
     ),
     resolver_(resolver),
-    local_(local)
+    local_(local),
+    faces_(faces)
 {
     if (headerOk())
     {
@@ -108,29 +113,48 @@ void Foam::trajectoryRestart::load()
     allGather(all);
     read_ = packedRecords();
 
-    const std::vector<hardSphere::WallFace>& faces = resolver_.walls();
-    std::map<centreKey, label> byCentre;
-    std::vector<hardSphere::CarriedContact> carried;
-    label dropped = 0;
+    std::vector<packedContact> records;
     for (const packedRecords& q : all)
     {
         for (label i = 0; i < nRecords<packedContact>(q); ++i)
         {
-            const packedContact r = unpack<packedContact>(q, i);
-            hardSphere::CarriedContact c;
-            c.key.first = {r.firstProc, r.firstId};
-            c.key.second = {r.secondProc, r.secondId};
-            c.key.face = r.face < 0 ? -1 : findFace(r, faces, byCentre);
-            c.key.image = r.image;
-            c.normalImpulse = r.normalImpulse;
-            c.tangentImpulse = toEigen(r.tangentImpulse);
-            if (r.face >= 0 && c.key.face < 0)
-            {
-                ++dropped;
-                continue;
-            }
-            carried.push_back(c);
+            records.push_back(unpack<packedContact>(q, i));
         }
+    }
+
+    // Each wall face found by its processor (every processor has the
+    // same records)
+    std::map<centreKey, label> byCentre;
+    labelList faceIds(records.size(), label(-1));
+    forAll(faceIds, k)
+    {
+        if (records[k].face >= 0)
+        {
+            faceIds[k] =
+                findFace(records[k], faces_.own(), faces_.myFaceStart(), byCentre);
+        }
+    }
+    Pstream::listCombineGather(faceIds, maxEqOp<label>());
+    Pstream::listCombineScatter(faceIds);
+
+    std::vector<hardSphere::CarriedContact> carried;
+    label dropped = 0;
+    forAll(faceIds, k)
+    {
+        const packedContact& r = records[k];
+        hardSphere::CarriedContact c;
+        c.key.first = {r.firstProc, r.firstId};
+        c.key.second = {r.secondProc, r.secondId};
+        c.key.face = r.face < 0 ? -1 : faceIds[k];
+        c.key.image = r.image;
+        c.normalImpulse = r.normalImpulse;
+        c.tangentImpulse = toEigen(r.tangentImpulse);
+        if (r.face >= 0 && c.key.face < 0)
+        {
+            ++dropped;
+            continue;
+        }
+        carried.push_back(c);
     }
     resolver_.carried().load(carried);
     if (carried.size() || dropped)
@@ -196,7 +220,7 @@ bool Foam::trajectoryRestart::writeData(Ostream& os) const
     DynamicList<FixedList<label, 6>> bodies;
     DynamicList<FixedList<scalar, 4>> impulses;
     DynamicList<vector> centres;
-    const std::vector<hardSphere::WallFace>& faces = resolver_.walls();
+    const std::vector<hardSphere::WallFace>& held = resolver_.walls();
     for (const hardSphere::CarriedContact& c : resolver_.carried().entries())
     {
         if (!std::binary_search(mine.begin(), mine.end(), c.key.first))
@@ -204,6 +228,12 @@ bool Foam::trajectoryRestart::writeData(Ostream& os) const
             continue;   // another processor's parcel, or one gone
         }
         const hardSphere::ContactKey& k = c.key;
+        const hardSphere::WallFace* face =
+            k.wall() ? trajectoryWallFaces::heldFace(held, label(k.face)) : nullptr;
+        if (k.wall() && !face)
+        {
+            continue;   // (not held: not touched in the last step)
+        }
         FixedList<label, 6> b;
         b[0] = label(k.first.origin);
         b[1] = label(k.first.index);
@@ -216,7 +246,7 @@ bool Foam::trajectoryRestart::writeData(Ostream& os) const
         J[0] = c.normalImpulse;
         for (int d = 0; d < 3; ++d) J[d + 1] = c.tangentImpulse[d];
         impulses.append(J);
-        centres.append(k.wall() ? toFoam(faces[k.face].centre) : vector(Zero));
+        centres.append(face ? toFoam(face->centre) : vector(Zero));
     }
 
     // Every digit of the impulses: the restart's warm start is exact

@@ -17,7 +17,7 @@ Description
     each carried contact whose first body is one of this processor's
     parcels at the write:
         bodies      (origProc origId of the first body, origProc origId of
-                    the second (-1 -1 at a wall), the wall face's index
+                    the second (-1 -1 at a wall), the wall face's identity
                     (-1: a pair), the periodic image), one line a contact
         impulses    (normal impulse, tangential impulse (from the first
                     body)), 17 digits: exact
@@ -25,8 +25,9 @@ Description
     At start-up every processor reads its own file and the contacts of all
     are gathered (decomposePar copies a serial case's file to every
     processor: duplicates are the same contact). A wall face is found by
-    its index, or, when the faces are numbered otherwise (another
-    decomposition), by its centre; a contact whose face is not found is
+    its identity, or, when the faces are numbered otherwise (another
+    decomposition), by its centre, among the faces of the processor whose
+    face it is; a contact whose face is not found is
     dropped (its warm start from zero; the log counts them). No file (a
     first start, an older case): nothing carried.
 
@@ -42,6 +43,7 @@ SourceFiles
 #include "polyMesh.H"
 #include "parcelExchange.H"
 #include "warmStart.hpp"
+#include "trajectoryWallFaces.H"
 
 #include <functional>
 
@@ -95,6 +97,9 @@ private:
     //- This processor's parcels
     localIdentities local_;
 
+    //- The wall faces (identities, centres)
+    const trajectoryWallFaces& faces_;
+
     //- Contacts read at start-up (this processor's file), packed
     trajectoryCollisionDetail::packedRecords read_;
 
@@ -113,7 +118,8 @@ public:
             const polyMesh& mesh,
             const word& cloudName,
             hardSphere::StepResolver& resolver,
-            const localIdentities& local
+            const localIdentities& local,
+            const trajectoryWallFaces& faces
         );
 
 
@@ -124,7 +130,8 @@ public:
     // Member Functions
 
         //- Gather all processors' contacts read at start-up into the
-        //  resolver's carried impulses (the wall faces set); log them
+        //  resolver's carried impulses (each wall face found by the
+        //  processor whose face it is); log them
         void load();
 
         //- Read this processor's file

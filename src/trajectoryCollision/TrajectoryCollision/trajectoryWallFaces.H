@@ -7,11 +7,23 @@ Class
 
 Description
     The wall faces the model's spheres hit: the faces of the patches of the
-    walls entries (wall, symmetry and symmetryPlane patches) of all
-    processors, as the physics core's hardSphere::WallFace list (every
-    processor resolves the whole step, so every processor holds every
-    face), and where this processor's own faces stand in that list (for
-    the erosion fields, which are boundary values of its own patches).
+    walls entries (wall, symmetry and symmetryPlane patches), as the physics
+    core's hardSphere::WallFace list, each with its global identity (its
+    processor's first index plus its index there), and where this
+    processor's own faces are (for the erosion fields, which are boundary
+    values of its own patches).
+
+    Serially the resolver holds every face. Decomposed, no processor holds
+    them all: each holds the faces (its own and its neighbours') that
+    overlap a region around the bodies it resolves (cover). The region grows
+    when the bodies need more, by a tenth of its size, and shrinks after
+    steps of holding far more than needed; only a processor whose region
+    changes asks the processors whose faces lie there (point to point). A
+    step whose bodies searched beyond the region is resolved again with a
+    wider one (the resolver notes it, StepResolver::leftWallRegion). A
+    replicated step holds the same region on every processor (the union),
+    since the processors exchange their predictions of wall contacts by the
+    faces' places in the list.
 
 SourceFiles
     trajectoryWallFaces.C
@@ -49,18 +61,31 @@ class trajectoryWallFaces
         //- (patch, patch face) of each of this processor's faces
         List<Pair<label>> myFaces_;
 
+        //- This processor's faces (identities global) and their boxes
+        std::vector<hardSphere::WallFace> own_;
+        std::vector<hardSphere::Box> ownBoxes_;
+
+        //- The box of each processor's faces (empty: none)
+        std::vector<hardSphere::Box> processorBoxes_;
+
+        //- Decomposed: the region the held faces cover, and the steps it
+        //  has been far larger than needed
+        hardSphere::Box region_;
+        label oversized_;
+
+        //- Every face is held (serial, or the region covers them all)
+        bool holdsAll_;
+
+        //- Faces held
+        label held_;
+
 
     // Private Member Functions
 
-        //- The global list, from every processor's faces (in processor
-        //  order), and myFaceStart_
-        std::vector<hardSphere::WallFace> gather
-        (
-            const UList<point>& facePoints,
-            const UList<label>& faceSizes,
-            const UList<vector>& normals,
-            const UList<label>& laws
-        );
+        //- Hold the faces that overlap region_ (asking the processors whose
+        //  faces lie there), hand them to resolver. Collective, with
+        //  changed: has this processor's region changed?
+        void fetch(const bool changed, hardSphere::StepResolver& resolver);
 
 
 public:
@@ -70,8 +95,8 @@ public:
         //- Empty: no faces
         trajectoryWallFaces();
 
-        //- The faces of wallPatches ((patch, law index) pairs) of all
-        //  processors, handed to resolver
+        //- The faces of wallPatches ((patch, law index) pairs); serially
+        //  all handed to resolver, decomposed none yet (see cover)
         trajectoryWallFaces
         (
             const fvMesh& mesh,
@@ -81,6 +106,59 @@ public:
 
 
     // Member Functions
+
+        //- Hold (at least) the faces that overlap need (a box around the
+        //  bodies this processor resolves in the step; replicated: the same
+        //  on every processor). Collective; nothing is sent unless some
+        //  processor's region changes.
+        void cover
+        (
+            const hardSphere::Box& need,
+            const bool replicated,
+            hardSphere::StepResolver& resolver
+        );
+
+        //- Every face is held from now on (when a step's bodies searched
+        //  beyond the region though it covers all faces' boxes: bodies
+        //  outside the mesh's walls). Collective.
+        void holdAll(hardSphere::StepResolver& resolver);
+
+        //- Does the held region cover every face?
+        bool holdsAll() const
+        {
+            return holdsAll_;
+        }
+
+        //- Wall faces of all processors
+        label nFaces() const
+        {
+            return faceStarts_.last();
+        }
+
+        //- Faces this processor holds
+        label held() const
+        {
+            return held_;
+        }
+
+        //- The face of this identity among held faces (sorted by
+        //  identity, as the resolver's), nullptr if not held
+        static const hardSphere::WallFace* heldFace
+        (
+            const std::vector<hardSphere::WallFace>& heldFaces,
+            const label id
+        );
+
+        //- This processor's faces (identities myFaceStart() on)
+        const std::vector<hardSphere::WallFace>& own() const
+        {
+            return own_;
+        }
+
+        label myFaceStart() const
+        {
+            return myFaceStart_;
+        }
 
         //- Can the model handle the faces of this patch: a wall, or a
         //  symmetry plane (the sphere surface bounces off it with its walls
