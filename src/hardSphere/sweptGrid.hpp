@@ -87,6 +87,20 @@ private:
     std::vector<char> oversized_;
     std::vector<int> oversizedItems_;
 
+    //- Each item's box as registered, grown by round-off: a query visits
+    //  only the items whose box meets its own (a cell holds items that do
+    //  not). The margin keeps touching spheres, whose boxes meet only to
+    //  round-off of the positions along their paths, among the candidates.
+    std::vector<Box> boxes_;
+
+    static Box withRoundOff(Box box)
+    {
+        const double size = (box.upper - box.lower).maxCoeff();
+        const double place = box.lower.cwiseAbs().cwiseMax(box.upper.cwiseAbs()).maxCoeff();
+        box.grow(1e-9*size + 1e-14*place);
+        return box;
+    }
+
     std::vector<unsigned> stamp_;
     unsigned currentStamp_ = 0;
 
@@ -189,6 +203,11 @@ public:
         oversizedItems_.clear();
         stamp_.assign(n, 0);
         currentStamp_ = 0;
+        boxes_.resize(n);
+        for (int item = 0; item < n; ++item)
+        {
+            boxes_[item] = withRoundOff(boxes[item]);
+        }
 
         // Counting sort of the items by cell
         cellStart_.assign(nx_*ny_*nz_ + 1, 0);
@@ -241,6 +260,7 @@ public:
             list.pop_back();
         }
         movedCellsOf_[item].clear();
+        boxes_[item] = withRoundOff(box);
         const Range r = rangeOf(box);
         if (count(r) > maxCellsPerItem)
         {
@@ -255,8 +275,9 @@ public:
         });
     }
 
-    //- Visit each item registered in the cells the box meets (each once),
-    //  and every oversized item. An oversized query visits all items.
+    //- Visit each item whose box meets the box (each once): those
+    //  registered in the cells the box meets, and the oversized items. An
+    //  oversized query looks at all items.
     template <class Visit>
     void query(const Box& box, Visit&& visit)
     {
@@ -270,7 +291,15 @@ public:
             if (stamp_[item] != currentStamp_)
             {
                 stamp_[item] = currentStamp_;
-                visit(item);
+                const Box& b = boxes_[item];
+                if
+                (
+                    (b.lower.array() <= box.upper.array()).all()
+                 && (box.lower.array() <= b.upper.array()).all()
+                )
+                {
+                    visit(item);
+                }
             }
         };
         const Range r = rangeOf(box);

@@ -45,14 +45,18 @@ static const scalar haloMargin = 1.5;
 
 //- Halo width and the travel the check allows, from the largest radius
 //  and path of the step over all processors
-void haloWidth(const packedRecords& mine, const scalar dt, haloStep& h)
+void haloWidth
+(
+    const std::vector<hardSphere::Body>& mine,
+    const scalar dt,
+    haloStep& h
+)
 {
     scalar r = 0, s = 0;
-    for (label i = 0; i < nRecords<packedParcel>(mine); ++i)
+    for (const hardSphere::Body& b : mine)
     {
-        const packedParcel p = unpack<packedParcel>(mine, i);
-        r = max(r, max(p.radius, p.wallRadius));
-        s = max(s, mag(p.velocity)*dt + 0.5*mag(p.acceleration)*sqr(dt));
+        r = max(r, max(b.radius, b.wallRadius));
+        s = max(s, b.velocity.norm()*dt + 0.5*b.acceleration.norm()*sqr(dt));
     }
     reduce(r, maxOp<scalar>());
     reduce(s, maxOp<scalar>());
@@ -125,20 +129,20 @@ bool nearBox
 //  (sent to that neighbour only).
 List<labelList> whoNeeds
 (
-    const packedRecords& mine,
+    const std::vector<hardSphere::Body>& mine,
     const std::vector<hardSphere::Vector>& periodic,
     const scalar H,
     label& bytes
 )
 {
-    const label nMine = nRecords<packedParcel>(mine);
+    const label nMine = mine.size();
     const label me = Pstream::myProcNo();
     std::vector<hardSphere::Vector> x(nMine);
     hardSphere::Vector lo = hardSphere::Vector::Constant(GREAT);
     hardSphere::Vector hi = -lo;
     for (label i = 0; i < nMine; ++i)
     {
-        x[i] = toEigen(unpack<packedParcel>(mine, i).position);
+        x[i] = mine[i].position;
         lo = lo.cwiseMin(x[i]);
         hi = hi.cwiseMax(x[i]);
     }
@@ -205,18 +209,18 @@ List<labelList> whoNeeds
 }
 
 
-//- The halo's bodies: own (mine) and copies (received from each
+//- The halo's bodies: own (mine, unpacked) and copies (received from each
 //  processor), in the order of their identities (keys sorted, each record
 //  unpacked once, into its place)
 void placeBodies
 (
-    const packedRecords& mine,
+    const std::vector<hardSphere::Body>& mine,
     const List<packedRecords>& received,
     haloStep& h
 )
 {
     struct entry { hardSphere::BodyId id; label proc; label k; };
-    const label nMine = nRecords<packedParcel>(mine);
+    const label nMine = mine.size();
     std::vector<entry> all;
     all.reserve(nMine);
     // (a record's labels are origProc, origId: read in place)
@@ -230,7 +234,7 @@ void placeBodies
     };
     for (label i = 0; i < nMine; ++i)
     {
-        all.push_back({idOf(mine, i), -1, i});
+        all.push_back({mine[i].id, -1, i});
     }
     forAll(received, proci)
     {
@@ -259,7 +263,7 @@ void placeBodies
         const entry& e = all[i];
         if (e.proc < 0)
         {
-            h.bodies[i] = unpack<packedParcel>(mine, e.k).body();
+            h.bodies[i] = mine[e.k];
             h.own[i] = 1;
             h.packedIndex[i] = e.k;
         }
@@ -285,9 +289,17 @@ void Foam::trajectoryCollisionDetail::buildHalo
     haloStep& h
 )
 {
-    haloWidth(mine, dt, h);
+    // This processor's parcels, unpacked once
+    const label nMine = nRecords<packedParcel>(mine);
+    std::vector<hardSphere::Body> own(nMine);
+    for (label i = 0; i < nMine; ++i)
+    {
+        own[i] = unpack<packedParcel>(mine, i).body();
+    }
+
+    haloWidth(own, dt, h);
     label positionBytes = 0;
-    const List<labelList> needs = whoNeeds(mine, periodic, h.halo, positionBytes);
+    const List<labelList> needs = whoNeeds(own, periodic, h.halo, positionBytes);
 
     List<packedRecords> toProc(Pstream::nProcs());
     forAll(needs, proci)
@@ -301,8 +313,7 @@ void Foam::trajectoryCollisionDetail::buildHalo
     const List<packedRecords> received = exchangeRecords(toProc, h.bytesSent);
     h.bytesSent += positionBytes;
 
-    placeBodies(mine, received, h);
-    const label nMine = nRecords<packedParcel>(mine);
+    placeBodies(own, received, h);
     labelList localOf(nMine, -1);
     for (std::size_t i = 0; i < h.own.size(); ++i)
     {
