@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
 #include <random>
 
 using namespace hardSphere;
@@ -49,11 +50,16 @@ int main()
     {
         double L;
         std::vector<Body> bodies = gas(n, L);
-        struct Variant { const char* name; bool rotation, ordered, walls; };
-        for (const Variant v : {Variant{"ordered, rotation, walls", true, true, true},
-                                Variant{"rotation false", false, true, true},
-                                Variant{"ordered false", true, false, true},
-                                Variant{"no walls", true, true, false}})
+        // The bodies in a random order (as a cloud's parcels come in the
+        // order of their identities, not of their places)
+        std::vector<Body> shuffled = bodies;
+        std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937_64(7));
+        struct Variant { const char* name; bool rotation, ordered, walls, shuffled; };
+        for (const Variant v : {Variant{"ordered, rotation, walls", true, true, true, false},
+                                Variant{"rotation false", false, true, true, false},
+                                Variant{"ordered false", true, false, true, false},
+                                Variant{"no walls", true, true, false, false},
+                                Variant{"bodies in random order", true, true, true, true}})
         {
             StepResolver resolver;
             if (v.walls)
@@ -66,7 +72,7 @@ int main()
             s.rotation = v.rotation;
             s.ordered = v.ordered;
             std::vector<BodyOutcome> out;
-            std::vector<Body> state = bodies;
+            std::vector<Body> state = v.shuffled ? shuffled : bodies;
             const int steps = 50;
             StepStatistics total;
             double us = 0;
