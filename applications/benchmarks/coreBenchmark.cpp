@@ -50,16 +50,26 @@ int main()
     {
         double L;
         std::vector<Body> bodies = gas(n, L);
-        // The bodies in a random order (as a cloud's parcels come in the
-        // order of their identities, not of their places)
+        // Identities in a random order over the bodies in lattice order (a
+        // cloud's parcels by cell, their identities anywhere: the core
+        // orders by identity where order matters), and the bodies
+        // themselves in a random order (near bodies far apart in memory)
+        std::vector<Body> identified = bodies;
+        {
+            std::vector<std::int64_t> ids(n);
+            for (int i = 0; i < n; ++i) ids[i] = i;
+            std::shuffle(ids.begin(), ids.end(), std::mt19937_64(3));
+            for (int i = 0; i < n; ++i) identified[i].id = {0, ids[i]};
+        }
         std::vector<Body> shuffled = bodies;
         std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937_64(7));
-        struct Variant { const char* name; bool rotation, ordered, walls, shuffled; };
-        for (const Variant v : {Variant{"ordered, rotation, walls", true, true, true, false},
-                                Variant{"rotation false", false, true, true, false},
-                                Variant{"ordered false", true, false, true, false},
-                                Variant{"no walls", true, true, false, false},
-                                Variant{"bodies in random order", true, true, true, true}})
+        struct Variant { const char* name; bool rotation, ordered, walls; int layout; };
+        for (const Variant v : {Variant{"ordered, rotation, walls", true, true, true, 0},
+                                Variant{"rotation false", false, true, true, 0},
+                                Variant{"ordered false", true, false, true, 0},
+                                Variant{"no walls", true, true, false, 0},
+                                Variant{"identities in random order", true, true, true, 1},
+                                Variant{"bodies in random order", true, true, true, 2}})
         {
             StepResolver resolver;
             if (v.walls)
@@ -72,7 +82,7 @@ int main()
             s.rotation = v.rotation;
             s.ordered = v.ordered;
             std::vector<BodyOutcome> out;
-            std::vector<Body> state = v.shuffled ? shuffled : bodies;
+            std::vector<Body> state = v.layout == 2 ? shuffled : v.layout == 1 ? identified : bodies;
             const int steps = 50;
             StepStatistics total;
             double us = 0;

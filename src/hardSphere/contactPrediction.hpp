@@ -150,12 +150,12 @@ public:
     {}
 
     //- Predict everything for body i from time now; with pairsAbove, only
-    //  partners of higher index (the first pass sees each pair once).
+    //  partners of higher rank (the first pass sees each pair once).
     void operator()(int i, double now, bool pairsAbove)
     {
         scene_.queryImages(scene_.sweptBox(i), [&](int j, int k)
         {
-            if (j != i && (!pairsAbove || j > i))
+            if (j != i && (!pairsAbove || scene_.after(j, i)))
             {
                 pair(i, j, k, now);
             }

@@ -29,22 +29,31 @@ struct Event
     unsigned partnerCount;
     Vector normal;   // walls only
     int image;       // pairs: index of the partner's periodic image
+};
 
-    //- Later; events at the same time in the order of their bodies (the
-    //  resolver's bodies in the order of their identities: the order of
-    //  simultaneous events is that of the identities, whatever the order
-    //  the bodies came in)
-    bool operator>(const Event& other) const
+//- The order of events: earlier first; events at the same time in the
+//  order of their bodies' ranks (the bodies in the order of their
+//  identities, StepScene::rank: the order of simultaneous events is that
+//  of the identities, whatever the order the bodies came in), then of
+//  their partners' (wall faces, partner < 0, first)
+struct Later
+{
+    const std::vector<int>* rank = nullptr;
+
+    int key(int body) const { return rank ? (*rank)[body] : body; }
+    int partnerKey(int partner) const { return partner < 0 ? partner : key(partner); }
+
+    bool operator()(const Event& a, const Event& b) const
     {
-        if (time != other.time) return time > other.time;
-        if (body != other.body) return body > other.body;
-        return partner > other.partner;
+        if (a.time != b.time) return a.time > b.time;
+        if (a.body != b.body) return key(a.body) > key(b.body);
+        return partnerKey(a.partner) > partnerKey(b.partner);
     }
 };
 
 class EventQueue
 {
-    std::priority_queue<Event, std::vector<Event>, std::greater<Event>> heap_;
+    std::priority_queue<Event, std::vector<Event>, Later> heap_;
     std::vector<Event> singlePass_;
     bool collecting_ = false;
     std::vector<Event> collected_;
@@ -52,10 +61,11 @@ class EventQueue
 
 public:
     //- Empty, for a step resolved in time order with re-prediction
-    //  (ordered) or in a single pass
-    void reset(bool ordered)
+    //  (ordered) or in a single pass; ties in the order of the bodies'
+    //  ranks (null: of their places)
+    void reset(bool ordered, const std::vector<int>* rank = nullptr)
     {
-        heap_ = {};
+        heap_ = std::priority_queue<Event, std::vector<Event>, Later>(Later{rank});
         singlePass_.clear();
         collected_.clear();
         collecting_ = false;

@@ -21,11 +21,13 @@ class RestingStep
 {
     StepScene& scene_;
     std::vector<RestingContact> contacts_;
-    std::vector<int> begin_;     //!< body i's contacts: [begin_i, begin_i+1)
+    std::vector<int> begin_;     //!< body i's contacts: [begin_i, end_i)
+    std::vector<int> end_;
+    std::vector<RestingContact> found_;   //!< (work array of solve)
     WarmStartCache cache_;
 
     //- The resting contacts of body i at the start of the step: partners
-    //  of higher index, and walls, within the distance a resting approach
+    //  of higher rank, and walls, within the distance a resting approach
     //  closes in the step (or overlapping), approaching slower than
     //  restingSpeed (or separating: the solution may press them too).
     void find(int i)
@@ -69,7 +71,7 @@ class RestingStep
 
         scene_.queryImages(near, [&](int j, int k)
         {
-            if (j <= i) return;
+            if (!scene_.after(j, i)) return;
             const BodyState& b = scene_.states[j];
             RestingContact c;
             c.partner = j;
@@ -140,6 +142,7 @@ public:
     void reset(bool on)
     {
         begin_.clear();
+        end_.clear();
         contacts_.clear();
         if (!on) cache_.clear();
     }
@@ -155,12 +158,33 @@ public:
         return p;
     }
 
+    //- Contacts [first, last) of one body in the order of their partners:
+    //  pairs by the partner's rank and image, then walls by the face's
+    //  centre
+    void inCanonicalOrder(int first, int last)
+    {
+        if (last - first < 2) return;
+        auto before = [this](const RestingContact& a, const RestingContact& b)
+        {
+            if (a.wall() != b.wall()) return b.wall();
+            if (!a.wall())
+            {
+                const int ra = scene_.rank[a.partner], rb = scene_.rank[b.partner];
+                return ra != rb ? ra < rb : a.image < b.image;
+            }
+            const Vector& ca = scene_.faces[-a.partner - 1].centre;
+            const Vector& cb = scene_.faces[-b.partner - 1].centre;
+            return std::lexicographical_compare(ca.data(), ca.data() + 3, cb.data(), cb.data() + 3);
+        };
+        std::sort(contacts_.begin() + first, contacts_.begin() + last, before);
+    }
+
     //- Is the contact of body i with partner (image k) a resting contact
     //  (found as one at the start of this step)?
     bool isResting(int i, int partner, int k) const
     {
         if (begin_.empty()) return false;
-        for (int m = begin_[i]; m < begin_[i + 1]; ++m)
+        for (int m = begin_[i]; m < end_[i]; ++m)
         {
             const RestingContact& c = contacts_[m];
             if (c.partner == partner && c.image == k)
@@ -201,7 +225,7 @@ public:
           + std::max(approach, 0.0)*(scene_.dt - now);
         return endOverlap
                 <= scene_.settings->restingOverlap*std::min(a.sphere.radius, b.sphere.radius)
-            && isResting(std::min(i, j), std::max(i, j), k);
+            && (scene_.after(j, i) ? isResting(i, j, k) : isResting(j, i, k));
     }
 
     //- Resolve the resting contacts; true when a velocity changed.
@@ -215,14 +239,32 @@ public:
             s.startVelocity = s.sphere.velocity;
             s.sphere.velocity += scene_.dt*s.acceleration;
         }
+        // Body by body in the order of their identities, each body's
+        // contacts in an order of the partners' identities (pairs by rank
+        // and image, then walls by the faces' centres): the sweeps go in
+        // the same order however the bodies and faces came in
+        // (found in the order the bodies came in, near ones near in memory,
+        // then laid out by rank)
+        const int n = scene_.states.size();
         contacts_.clear();
-        begin_.assign(scene_.states.size() + 1, 0);
-        for (int i = 0; i < int(scene_.states.size()); ++i)
+        begin_.assign(n, 0);
+        end_.assign(n, 0);
+        for (int i = 0; i < n; ++i)
         {
             begin_[i] = contacts_.size();
             find(i);
+            end_[i] = contacts_.size();
+            inCanonicalOrder(begin_[i], end_[i]);
         }
-        begin_.back() = contacts_.size();
+        found_.swap(contacts_);
+        contacts_.clear();
+        for (const int i : scene_.byRank)
+        {
+            const int first = contacts_.size();
+            contacts_.insert(contacts_.end(), found_.begin() + begin_[i], found_.begin() + end_[i]);
+            begin_[i] = first;
+            end_[i] = contacts_.size();
+        }
         cache_.warmStart(contacts_, scene_.states, scene_.faces);
         const RestingSolution solution = solveRestingContacts
         (

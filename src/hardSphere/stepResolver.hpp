@@ -63,10 +63,12 @@ public:
 
     //- Resolvers that resolve the same step side by side (one per MPI
     //  rank, each with all the bodies) may share the start of the step:
-    //  this one predicts the first contacts of bodies [first, last) only,
-    //  and counts their overlaps with walls, and exchange() must replace
-    //  its events by those of all the bodies, in the order of the bodies
-    //  (the shares' events concatenated in the order of their ranges), and
+    //  this one predicts the first contacts of the bodies of ranks [first,
+    //  last) only (StepScene::rank: in the order of their identities), and
+    //  counts the overlaps with walls of bodies [first, last), and
+    //  exchange() must replace its events by those of all the bodies, in
+    //  the order of the ranks (the shares' events concatenated in the order
+    //  of their ranges), and
     //  its count by the sum. The step's result is then the same, bit for
     //  bit, as without sharing.
     struct Share
@@ -79,6 +81,8 @@ public:
 private:
     StepScene scene_;
     EventQueue queue_;
+    std::vector<Event> sorted_;       // (work arrays of inRankOrder)
+    std::vector<int> rankStart_;
     RestingStep resting_{scene_};
     StepStatistics stats_;
     std::vector<WallImpact>* impacts_ = nullptr;
@@ -91,6 +95,7 @@ private:
     void start(const std::vector<Body>& bodies)
     {
         const int n = bodies.size();
+        scene_.setRanks(bodies);
         scene_.states.resize(n);
         for (int i = 0; i < n; ++i)
         {
@@ -189,17 +194,26 @@ private:
         }
     }
 
-    //- The first predictions of bodies [first, last): collected in the
-    //  order of the bodies (and exchanged with the other shares), then
-    //  queued in that order
+    //- The first predictions of the bodies of ranks [first, last):
+    //  collected in the order of the ranks (and exchanged with the other
+    //  shares), then queued in that order
     void predictFirst(int first, int last, const Share* share)
     {
+        // Predicted in the order the bodies came in (near ones near in
+        // memory), then put in the order of the ranks, as if predicted body
+        // by body in that order
         queue_.startCollecting();
-        for (int i = first; i < last; ++i)
+        const int n = scene_.states.size();
+        for (int i = 0; i < n; ++i)
         {
-            predict_(i, 0, true);
+            const int r = scene_.rank[i];
+            if (r >= first && r < last)
+            {
+                predict_(i, 0, true);
+            }
         }
         std::vector<Event>& collected = queue_.stopCollecting();
+        inRankOrder(collected);
         if (share)
         {
             share->exchange(collected, stats_.wallOverlaps);
@@ -208,6 +222,20 @@ private:
         {
             queue_.push(e);
         }
+    }
+
+    //- Events stably reordered by the ranks of their bodies (a counting
+    //  sort; the events of one body keep their order)
+    void inRankOrder(std::vector<Event>& events)
+    {
+        const int n = scene_.states.size();
+        std::vector<int>& start = rankStart_;
+        start.assign(n + 1, 0);
+        for (const Event& e : events) ++start[scene_.rank[e.body] + 1];
+        for (int r = 0; r < n; ++r) start[r + 1] += start[r];
+        sorted_.resize(events.size());
+        for (const Event& e : events) sorted_[start[scene_.rank[e.body]]++] = e;
+        events.swap(sorted_);
     }
 
     void finish(const std::vector<Body>& bodies, std::vector<BodyOutcome>& outcomes) const
@@ -304,7 +332,7 @@ public:
         {
             throw InputError("counted bodies: one flag per body needed");
         }
-        queue_.reset(settings.ordered);
+        queue_.reset(settings.ordered, &scene_.rank);
         start(bodies);
 
         // This resolver's share of the start of the step: all, or a range

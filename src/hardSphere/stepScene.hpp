@@ -50,6 +50,35 @@ struct StepScene
     double dt = 0;
     const StepSettings* settings = nullptr;
 
+    //- The bodies in the order of their identities: rank[i] is body i's
+    //  place in that order, byRank[r] the body of rank r. Wherever order
+    //  matters (simultaneous events, the first pass's pairs, the resting
+    //  contacts' sweeps) it is this one, not the order the bodies came in,
+    //  so that a step's outcome does not depend on it (bodies without
+    //  identity: in the order they came in)
+    std::vector<int> rank;
+    std::vector<int> byRank;
+
+    void setRanks(const std::vector<Body>& bodies)
+    {
+        const int n = bodies.size();
+        byRank.resize(n);
+        rank.resize(n);
+        for (int i = 0; i < n; ++i) byRank[i] = i;
+        auto before = [&](int a, int b)
+        {
+            return bodies[a].id < bodies[b].id || (bodies[a].id == bodies[b].id && a < b);
+        };
+        if (!std::is_sorted(byRank.begin(), byRank.end(), before))
+        {
+            std::sort(byRank.begin(), byRank.end(), before);
+        }
+        for (int r = 0; r < n; ++r) rank[byRank[r]] = r;
+    }
+
+    //- Is body j after body i in the order of identities?
+    bool after(int j, int i) const { return rank[j] > rank[i]; }
+
     //- The bodies whose events are counted (the statistics, the wall
     //  impacts; an event counts for the body of the smaller identity
     //  among its bodies): all when null. A resolver that holds copies of

@@ -6,7 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <condition_variable>
+#include <map>
+#include <random>
 #include <mutex>
 #include <thread>
 
@@ -431,6 +434,85 @@ TEST(StepResolver, TouchingLatticeWithRoundOffDoesNotChatter)
     const auto real = resolver.resolve(bodies, dt, settingsWith(0.85, 0.5), out);
     EXPECT_GT(real.pairCollisions, 0);
     EXPECT_LT(real.pairCollisions, 1000);
+}
+
+// The outcome of a step does not depend on the order the bodies come in
+// (a cloud's parcels come in cell order, which changes with the layout):
+// wherever order matters (simultaneous events, which side predicts a pair,
+// the resting contacts' sweeps) the core goes by identity. A walled gas,
+// ordered and single pass, and a pile of touching spheres on a floor
+// under gravity with resting contacts and a cradle of simultaneous
+// impacts, each resolved for 5 steps in the given order and in a shuffled
+// one: the same outcome for each identity, bit for bit.
+TEST(StepResolver, OutcomeDoesNotDependOnTheOrderOfTheBodies)
+{
+    const double L = 0.02, r = 0.0005;
+    auto withIds = [](std::vector<Body> bodies)
+    {
+        for (std::size_t k = 0; k < bodies.size(); ++k) bodies[k].id = {3, std::int64_t(k)};
+        return bodies;
+    };
+    std::vector<Body> gas = withIds(randomGas(150, L, r, 11));
+    std::vector<Body> pile;
+    for (int i = 0; i < 5; ++i)
+        for (int j = 0; j < 3; ++j)
+            pile.push_back(makeBody(Vector(L/2 + 2*r*(i - 2), L/2, r + 2*r*j), Vector::Zero(), r, 1e-6));
+    for (int k = 0; k < 4; ++k)        // a cradle: two strikers at once
+        pile.push_back(makeBody(Vector(0.2*L + 2*r*k, 0.3*L, 5*r), Vector::Zero(), r, 1e-6));
+    pile.push_back(makeBody(Vector(0.2*L - 2*r - 1e-4, 0.3*L, 5*r), Vector(1, 0, 0), r, 1e-6));
+    pile.push_back(makeBody(Vector(0.2*L + 8*r + 1e-4, 0.3*L, 5*r), Vector(-1, 0, 0), r, 1e-6));
+    pile = withIds(pile);
+    for (Body& b : pile) b.acceleration = Vector(0, 0, -9.81);
+
+    struct Case { std::vector<Body> bodies; StepSettings settings; double dt; };
+    StepSettings gasOrdered = settingsWith(0.9, 0.3), gasSingle = gasOrdered;
+    gasSingle.ordered = false;
+    StepSettings resting = settingsWith(0.5, 0.4);
+    resting.restingSpeed = 0.05;
+    resting.contactDuration = 1e-7;
+    for (const Case& c : {Case{gas, gasOrdered, 2e-4}, Case{gas, gasSingle, 2e-4},
+                          Case{pile, resting, 1e-4}})
+    {
+        std::vector<Body> a = c.bodies, b = c.bodies;
+        std::shuffle(b.begin(), b.end(), std::mt19937(5));
+        StepResolver ra, rb;
+        ra.setWalls(boxWalls(Vector::Zero(), Vector::Constant(L)));
+        rb.setWalls(boxWalls(Vector::Zero(), Vector::Constant(L)));
+        long events = 0, restingContacts = 0;
+        for (int step = 0; step < 5; ++step)
+        {
+            std::vector<BodyOutcome> oa, ob;
+            const StepStatistics sa = ra.resolve(a, c.dt, c.settings, oa);
+            const StepStatistics sb = rb.resolve(b, c.dt, c.settings, ob);
+            EXPECT_EQ(sa.pairCollisions, sb.pairCollisions);
+            EXPECT_EQ(sa.wallCollisions, sb.wallCollisions);
+            events += sa.pairCollisions + sa.wallCollisions;
+            restingContacts += sa.restingContacts;
+            std::map<std::int64_t, int> placeInB;
+            for (std::size_t k = 0; k < b.size(); ++k) placeInB[b[k].id.index] = k;
+            for (std::size_t k = 0; k < a.size(); ++k)
+            {
+                const int m = placeInB.at(a[k].id.index);
+                ASSERT_EQ(oa[k].displacement, ob[m].displacement) << "body " << k << ", step " << step;
+                ASSERT_EQ(oa[k].velocity, ob[m].velocity) << "body " << k << ", step " << step;
+                ASSERT_EQ(oa[k].angularVelocity, ob[m].angularVelocity);
+            }
+            for (std::size_t k = 0; k < a.size(); ++k)
+            {
+                a[k].position += oa[k].displacement;
+                a[k].velocity = oa[k].velocity;
+                a[k].angularVelocity = oa[k].angularVelocity;
+            }
+            for (std::size_t k = 0; k < b.size(); ++k)
+            {
+                b[k].position += ob[k].displacement;
+                b[k].velocity = ob[k].velocity;
+                b[k].angularVelocity = ob[k].angularVelocity;
+            }
+        }
+        EXPECT_GT(events, 5);                 // the steps had work to do
+        if (c.settings.restingSpeed > 0) EXPECT_GT(restingContacts, 20);
+    }
 }
 
 // Resolvers sharing the start of the step (as MPI ranks do: each predicts

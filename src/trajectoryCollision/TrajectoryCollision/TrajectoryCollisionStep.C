@@ -141,43 +141,15 @@ Foam::TrajectoryCollision<CloudType>::resolveReplicated
 {
     using namespace trajectoryCollisionDetail;
 
-    // Every processor's parcels, in the order of their identities
+    // Every processor's parcels, in processor order, each processor's in
+    // its cloud's order (by cell): near parcels near in memory. The core
+    // orders by identity where order matters.
     const label nMine = nRecords<packedParcel>(packed);
     const label myStart = gatherBodies(packed, bodies_);
-    const label n = bodies_.size();
     bodyOf.setSize(nMine);
-    auto byId = [](const hardSphere::Body& x, const hardSphere::Body& y)
-    {
-        return x.id < y.id;
-    };
-    if (std::is_sorted(bodies_.begin(), bodies_.end(), byId))
-    {
-        forAll(bodyOf, k)
-        {
-            bodyOf[k] = myStart + k;
-        }
-        return resolveShared(dt);
-    }
-    std::vector<std::pair<hardSphere::BodyId, label>> order(n);
-    for (label i = 0; i < n; ++i)
-    {
-        order[i] = {bodies_[i].id, i};
-    }
-    std::sort(order.begin(), order.end(), [](const auto& x, const auto& y)
-    {
-        return x.first < y.first;
-    });
-    std::vector<hardSphere::Body> sorted(n);
-    labelList position(n);
-    for (label k = 0; k < n; ++k)
-    {
-        sorted[k] = bodies_[order[k].second];
-        position[order[k].second] = k;
-    }
-    bodies_.swap(sorted);
     forAll(bodyOf, k)
     {
-        bodyOf[k] = position[myStart + k];
+        bodyOf[k] = myStart + k;
     }
     return resolveShared(dt);
 }

@@ -209,9 +209,10 @@ List<labelList> whoNeeds
 }
 
 
-//- The halo's bodies: own (mine, unpacked) and copies (received from each
-//  processor), in the order of their identities (keys sorted, each record
-//  unpacked once, into its place)
+//- The halo's bodies: own (mine, unpacked, in their packed order: the
+//  cloud's, by cell) and copies (received from each processor), each
+//  record unpacked once. (The core orders by identity where order
+//  matters.)
 void placeBodies
 (
     const std::vector<hardSphere::Body>& mine,
@@ -242,11 +243,6 @@ void placeBodies
         {
             all.push_back({idOf(received[proci], k), proci, k});
         }
-    }
-    auto byId = [](const entry& a, const entry& b) { return a.id < b.id; };
-    if (!std::is_sorted(all.begin(), all.end(), byId))
-    {
-        std::sort(all.begin(), all.end(), byId);
     }
 
     const label n = all.size();

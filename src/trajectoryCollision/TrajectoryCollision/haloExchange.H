@@ -44,7 +44,7 @@ namespace trajectoryCollisionDetail
 {
 
 //- The bodies of a decomposed step: this processor's own parcels and the
-//  copies of others', in the order of their identities
+//  copies of others' (own first, in their packed order)
 struct haloStep
 {
     std::vector<hardSphere::Body> bodies;   //!< (may be moved out to resolve)
