@@ -220,53 +220,31 @@ void placeBodies
     haloStep& h
 )
 {
-    struct entry { hardSphere::BodyId id; label proc; label k; };
     const label nMine = mine.size();
-    std::vector<entry> all;
-    all.reserve(nMine);
-    // (a record's labels are origProc, origId: read in place)
-    const label nLabel = recordSize<packedParcel>().nLabel;
-    auto idOf = [nLabel](const packedRecords& p, label k)
-    {
-        return hardSphere::BodyId
-        {
-            std::int64_t(p.labels[nLabel*k]), std::int64_t(p.labels[nLabel*k + 1])
-        };
-    };
-    for (label i = 0; i < nMine; ++i)
-    {
-        all.push_back({mine[i].id, -1, i});
-    }
+    label n = nMine;
     forAll(received, proci)
     {
-        for (label k = 0; k < nRecords<packedParcel>(received[proci]); ++k)
-        {
-            all.push_back({idOf(received[proci], k), proci, k});
-        }
+        n += nRecords<packedParcel>(received[proci]);
     }
-
-    const label n = all.size();
     h.bodies.resize(n);
     h.own.assign(n, 0);
     h.packedIndex.assign(n, -1);
+    for (label i = 0; i < nMine; ++i)
+    {
+        h.bodies[i] = mine[i];
+        h.own[i] = 1;
+        h.packedIndex[i] = i;
+    }
     h.receivedFrom.setSize(Pstream::nProcs());
+    label i = nMine;
     forAll(received, proci)
     {
-        h.receivedFrom[proci].setSize(nRecords<packedParcel>(received[proci]));
-    }
-    for (label i = 0; i < n; ++i)
-    {
-        const entry& e = all[i];
-        if (e.proc < 0)
+        const label nCopies = nRecords<packedParcel>(received[proci]);
+        h.receivedFrom[proci].setSize(nCopies);
+        for (label k = 0; k < nCopies; ++k, ++i)
         {
-            h.bodies[i] = mine[e.k];
-            h.own[i] = 1;
-            h.packedIndex[i] = e.k;
-        }
-        else
-        {
-            h.bodies[i] = unpack<packedParcel>(received[e.proc], e.k).body();
-            h.receivedFrom[e.proc][e.k] = i;
+            h.bodies[i] = unpack<packedParcel>(received[proci], k).body();
+            h.receivedFrom[proci][k] = i;
         }
     }
 }
