@@ -208,13 +208,17 @@ def pressureIterations(path):
 
 def pressureSolver(case):
     """The p solver of the case: GAMG (system/fvSolution) or the one of
-    system/pSolverVariant (Allrun -pSolver)."""
+    system/pSolverVariant (Allrun -pSolver; "-algebraicPair" when its GAMG
+    is agglomerated by the matrix coefficients)."""
     v = os.path.join(case, "system", "pSolverVariant")
     if os.path.isfile(v):
-        m = re.search(r"^solver\s+(\w+);", open(v).read(), re.M)
-        pre = re.search(r"^\s+preconditioner\s+(\w+);", open(v).read(), re.M)
+        text = open(v).read()
+        m = re.search(r"^solver\s+(\w+);", text, re.M)
+        pre = re.search(r"^\s+preconditioner\s+(\w+);", text, re.M)
+        alg = re.search(r"^\s*agglomerator\s+algebraicPair;", text, re.M)
         if m:
-            return m.group(1) + ("-" + pre.group(1) if pre else "")
+            return (m.group(1) + ("-" + pre.group(1) if pre else "")
+                    + ("-algebraicPair" if alg else ""))
     return "GAMG"
 
 
