@@ -106,14 +106,7 @@ struct StepScene
     template<class Visit>
     void queryFaces(const Box& box, Visit&& visit) const
     {
-        if
-        (
-            wallRegionLimited
-         && !(
-                (box.lower.array() >= wallRegion.lower.array()).all()
-             && (box.upper.array() <= wallRegion.upper.array()).all()
-            )
-        )
+        if (wallRegionLimited && !wallRegion.contains(box))
         {
             wallRegionLeft = true;
         }
@@ -180,12 +173,6 @@ struct StepScene
         return k;
     }
 
-    static bool overlaps(const Box& a, const Box& b)
-    {
-        return (a.lower.array() <= b.upper.array()).all()
-            && (b.lower.array() <= a.upper.array()).all();
-    }
-
     //- Visit (j, k) for every body j registered near box as periodic image
     //  k (k = 0: the body itself)
     template<class Visit>
@@ -197,7 +184,7 @@ struct StepScene
             Box query = box;
             query.lower -= shifts[k];
             query.upper -= shifts[k];
-            if (k > 0 && !overlaps(query, extent))
+            if (k > 0 && !query.meets(extent))
             {
                 continue;
             }

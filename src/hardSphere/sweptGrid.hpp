@@ -51,6 +51,20 @@ struct Box
 
     bool empty() const { return (upper.array() < lower.array()).any(); }
 
+    //- Do the boxes meet (touching counts; an empty box meets none)?
+    bool meets(const Box& b) const
+    {
+        return (lower.array() <= b.upper.array()).all()
+            && (b.lower.array() <= upper.array()).all();
+    }
+
+    //- Is box b inside this one (an empty box contains none)?
+    bool contains(const Box& b) const
+    {
+        return (b.lower.array() >= lower.array()).all()
+            && (b.upper.array() <= upper.array()).all();
+    }
+
     //- The box of a sphere of radius r moving from a to b.
     static Box swept(const Vector& a, const Vector& b, double r)
     {
@@ -291,15 +305,7 @@ public:
             if (stamp_[item] != currentStamp_)
             {
                 stamp_[item] = currentStamp_;
-                const Box& b = boxes_[item];
-                if
-                (
-                    (b.lower.array() <= box.upper.array()).all()
-                 && (box.lower.array() <= b.upper.array()).all()
-                )
-                {
-                    visit(item);
-                }
+                if (boxes_[item].meets(box)) visit(item);
             }
         };
         const Range r = rangeOf(box);

@@ -346,12 +346,14 @@ class TrajectoryCollision
 
         //- resolve, with the wall faces near bodies_ held (replicated:
         //  the same on every processor); resolved again with more faces
-        //  when a body's search went beyond them
+        //  when a body's search went beyond them (from carriedBefore, the
+        //  resting impulses carried into the step, when given; else a copy)
         hardSphere::StepStatistics resolveCovered
         (
             const scalar dt,
             const bool replicated,
-            const hardSphere::StepResolver::Share* share
+            const hardSphere::StepResolver::Share* share,
+            const hardSphere::WarmStartCache* carriedBefore = nullptr
         ) const;
 
         //- Every processor resolves every parcel (packed: this processor's,

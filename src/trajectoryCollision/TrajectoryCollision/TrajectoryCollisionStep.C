@@ -95,7 +95,8 @@ Foam::TrajectoryCollision<CloudType>::resolveCovered
 (
     const scalar dt,
     const bool replicated,
-    const hardSphere::StepResolver::Share* share
+    const hardSphere::StepResolver::Share* share,
+    const hardSphere::WarmStartCache* carriedBefore
 ) const
 {
     using namespace trajectoryCollisionDetail;
@@ -106,8 +107,14 @@ Foam::TrajectoryCollision<CloudType>::resolveCovered
     }
     // Twice each body's free path, then wider while a body's search goes
     // beyond the faces held (collisions can speed a body up); at the last,
-    // every face
-    const hardSphere::WarmStartCache carried(resolver_.carried());
+    // every face. A step resolved again starts from the impulses carried
+    // into it (the caller's copy, or one taken here).
+    hardSphere::WarmStartCache copy;
+    if (!carriedBefore)
+    {
+        copy = resolver_.carried();
+        carriedBefore = &copy;
+    }
     for (scalar reach = 2; ; reach *= 4)
     {
         if (reach > 128)
@@ -125,7 +132,7 @@ Foam::TrajectoryCollision<CloudType>::resolveCovered
         {
             return stats;
         }
-        resolver_.carried() = carried;
+        resolver_.carried() = *carriedBefore;
     }
 }
 
@@ -194,7 +201,7 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
     const hardSphere::WarmStartCache carried(resolver_.carried());
     std::vector<hardSphere::HistoryEntry> log;
     resolver_.observe(&h.own, &log);
-    stats = resolveCovered(dt, false, nullptr);
+    stats = resolveCovered(dt, false, nullptr, &carried);
     resolver_.observe(nullptr, nullptr);
 
     label tainted = 0;

@@ -45,20 +45,6 @@ namespace
         return b;
     }
 
-    bool overlaps(const hardSphere::Box& a, const hardSphere::Box& b)
-    {
-        return !a.empty() && !b.empty()
-            && (a.lower.array() <= b.upper.array()).all()
-            && (b.lower.array() <= a.upper.array()).all();
-    }
-
-    bool contains(const hardSphere::Box& outer, const hardSphere::Box& inner)
-    {
-        return !outer.empty()
-            && (inner.lower.array() >= outer.lower.array()).all()
-            && (inner.upper.array() <= outer.upper.array()).all();
-    }
-
     scalar extent(const hardSphere::Box& b)
     {
         return b.empty() ? 0 : (b.upper - b.lower).sum();
@@ -256,7 +242,7 @@ void Foam::trajectoryWallFaces::fetch
             if
             (
                 proci != Pstream::myProcNo()
-             && overlaps(processorBoxes_[proci], region_)
+             && processorBoxes_[proci].meets(region_)
             )
             {
                 UOPstream os(proci, requests);
@@ -281,7 +267,7 @@ void Foam::trajectoryWallFaces::fetch
         packedFaces answer;
         for (std::size_t f = 0; f < own_.size(); ++f)
         {
-            if (overlaps(ownBoxes_[f], box))
+            if (ownBoxes_[f].meets(box))
             {
                 answer.append(own_[f]);
             }
@@ -298,7 +284,7 @@ void Foam::trajectoryWallFaces::fetch
     std::vector<hardSphere::WallFace> faces;
     for (std::size_t f = 0; f < own_.size(); ++f)
     {
-        if (overlaps(ownBoxes_[f], region_))
+        if (ownBoxes_[f].meets(region_))
         {
             faces.push_back(own_[f]);
         }
@@ -359,7 +345,7 @@ void Foam::trajectoryWallFaces::cover
         next.upper = trajectoryCollisionDetail::toEigen(upper);
         oversized_ = 0;
     }
-    else if (!need.empty() && !contains(region_, need))
+    else if (!need.empty() && !region_.contains(need))
     {
         next = target;
         oversized_ = 0;
