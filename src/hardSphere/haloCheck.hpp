@@ -29,7 +29,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <vector>
 
 namespace hardSphere {
@@ -123,19 +122,10 @@ inline long taintedOwnBodies
     const int n = ids.size();
     taint.assign(n, never);
 
-    std::map<BodyId, int> index;
-    auto indexOf = [&](const BodyId& id)
-    {
-        if (index.empty())
-        {
-            for (int i = 0; i < n; ++i) index.emplace(ids[i], i);
-        }
-        const auto it = index.find(id);
-        return it == index.end() ? -1 : it->second;
-    };
-
     // Copies: from their first difference with their owners; own bodies:
     // from the owners' events with them that this resolver did not see
+    // (those partners found among the bodies in one pass at the end)
+    std::vector<std::pair<BodyId, double>> seen;    // partner, event time
     for (const auto& owned : owners)
     {
         const int g = owned.first;
@@ -149,8 +139,26 @@ inline long taintedOwnBodies
         for (const HistoryEntry& e : truth)
         {
             if (e.time < t || e.wall()) continue;
-            const int p = indexOf(e.partner);
-            if (p >= 0) taint[p] = std::min(taint[p], e.time);
+            seen.push_back({e.partner, e.time});
+        }
+    }
+    if (!seen.empty())
+    {
+        std::sort(seen.begin(), seen.end(), [](const auto& a, const auto& b)
+        {
+            return a.first < b.first;
+        });
+        for (int i = 0; i < n; ++i)
+        {
+            auto it = std::lower_bound
+            (
+                seen.begin(), seen.end(), ids[i],
+                [](const std::pair<BodyId, double>& a, const BodyId& id) { return a.first < id; }
+            );
+            for (; it != seen.end() && it->first == ids[i]; ++it)
+            {
+                taint[i] = std::min(taint[i], it->second);
+            }
         }
     }
 

@@ -12,6 +12,7 @@
 #include "wallContact.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <vector>
 
 namespace hardSphere {
@@ -62,18 +63,74 @@ struct StepScene
     void setRanks(const std::vector<Body>& bodies)
     {
         const int n = bodies.size();
-        byRank.resize(n);
+        // A step after one with the same identities in the same place (the
+        // cloud keeps its order between sorts): the same ranks
+        bool same = int(rankedIds_.size()) == n;
+        for (int i = 0; same && i < n; ++i) same = rankedIds_[i] == bodies[i].id;
+        if (same) return;
+
+        rankedIds_.resize(n);
+        for (int i = 0; i < n; ++i) rankedIds_[i] = bodies[i].id;
+        byRank = orderOfIdentities(rankedIds_);
         rank.resize(n);
-        for (int i = 0; i < n; ++i) byRank[i] = i;
-        auto before = [&](int a, int b)
-        {
-            return bodies[a].id < bodies[b].id || (bodies[a].id == bodies[b].id && a < b);
-        };
-        if (!std::is_sorted(byRank.begin(), byRank.end(), before))
-        {
-            std::sort(byRank.begin(), byRank.end(), before);
-        }
         for (int r = 0; r < n; ++r) rank[byRank[r]] = r;
+    }
+
+    //- The indices of ids in the order of the ids (equal ids: by index).
+    //  A radix sort of one integer key a body (the origin's place among
+    //  the origins, then the index) where it fits in 64 bits, else a
+    //  comparison sort.
+    static std::vector<int> orderOfIdentities(const std::vector<BodyId>& ids)
+    {
+        const int n = ids.size();
+        std::vector<std::int64_t> origins;
+        std::int64_t minIndex = 0, maxIndex = 0;
+        for (const BodyId& id : ids)
+        {
+            if (origins.empty() || origins.back() != id.origin) origins.push_back(id.origin);
+            minIndex = std::min(minIndex, id.index);
+            maxIndex = std::max(maxIndex, id.index);
+        }
+        std::sort(origins.begin(), origins.end());
+        origins.erase(std::unique(origins.begin(), origins.end()), origins.end());
+        auto bitsOf = [](std::uint64_t v) { int b = 0; while (v) { ++b; v >>= 1; } return b; };
+        const int indexBits = bitsOf(std::uint64_t(maxIndex));
+        const int keyBits = indexBits + bitsOf(origins.size());
+        std::vector<int> order(n);
+        if (minIndex < 0 || keyBits > 63)
+        {
+            for (int i = 0; i < n; ++i) order[i] = i;
+            std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return ids[a] < ids[b]; });
+            return order;
+        }
+        std::vector<std::uint64_t> key(n), sortedKey(n);
+        std::vector<int> sorted(n);
+        for (int i = 0; i < n; ++i)
+        {
+            const std::uint64_t o =
+                std::lower_bound(origins.begin(), origins.end(), ids[i].origin) - origins.begin();
+            key[i] = (o << indexBits) | std::uint64_t(ids[i].index);
+            order[i] = i;
+        }
+        // Least significant digit first, 11 bits a pass (stable: equal
+        // keys keep the order of their indices)
+        constexpr int digitBits = 11, radix = 1 << digitBits;
+        std::vector<int> count(radix + 1);
+        for (int shift = 0; shift < keyBits; shift += digitBits)
+        {
+            std::fill(count.begin(), count.end(), 0);
+            for (int i = 0; i < n; ++i) ++count[((key[i] >> shift) & (radix - 1)) + 1];
+            for (int d = 0; d < radix; ++d) count[d + 1] += count[d];
+            for (int i = 0; i < n; ++i)
+            {
+                const int at = count[(key[i] >> shift) & (radix - 1)]++;
+                sortedKey[at] = key[i];
+                sorted[at] = order[i];
+            }
+            key.swap(sortedKey);
+            order.swap(sorted);
+        }
+        return order;
     }
 
     //- Is body j after body i in the order of identities?
@@ -214,6 +271,9 @@ struct StepScene
     }
 
 private:
+    //- The identities the ranks were computed from, in their places
+    std::vector<BodyId> rankedIds_;
+
     double cellSizeFor(const std::vector<Body>& bodies) const
     {
         double rMax = 0, pathSum = 0;

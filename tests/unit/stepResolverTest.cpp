@@ -509,9 +509,15 @@ TEST(StepResolver, OutcomeDoesNotDependOnTheOrderOfTheBodies)
                 b[k].velocity = ob[k].velocity;
                 b[k].angularVelocity = ob[k].angularVelocity;
             }
+            // Every other step the same resolver gets them in a new order
+            // (it keeps the ranks of a step whose identities did not move)
+            if (step % 2 == 1) std::shuffle(b.begin(), b.end(), std::mt19937(17 + step));
         }
         EXPECT_GT(events, 5);                 // the steps had work to do
-        if (c.settings.restingSpeed > 0) EXPECT_GT(restingContacts, 20);
+        if (c.settings.restingSpeed > 0)
+        {
+            EXPECT_GT(restingContacts, 20);
+        }
     }
 }
 
@@ -602,5 +608,39 @@ TEST(StepResolver, SharedStartGivesTheSameStepBitForBit)
         }
         EXPECT_GT(collisions, 50) << "ordered " << ordered;
         EXPECT_GT(overlaps, 0) << "ordered " << ordered;
+    }
+}
+
+// The order of identities (StepScene::orderOfIdentities): a radix sort of
+// one key a body where (origin's place, index) fit in 64 bits, else a
+// comparison sort; either way the order std::stable_sort gives by
+// identity (equal identities by index), for identities of a few origins,
+// of many, with indices beyond 2^32, repeated, and without identity (-1).
+TEST(StepScene, OrderOfIdentitiesIsTheSortedOrder)
+{
+    std::mt19937_64 random(3);
+    auto check = [](const std::vector<BodyId>& ids)
+    {
+        std::vector<int> expected(ids.size());
+        for (std::size_t i = 0; i < ids.size(); ++i) expected[i] = i;
+        std::stable_sort(expected.begin(), expected.end(),
+                         [&](int a, int b) { return ids[a] < ids[b]; });
+        EXPECT_EQ(StepScene::orderOfIdentities(ids), expected);
+    };
+    check({});
+    for (const std::int64_t range : {std::int64_t(50), std::int64_t(100000), std::int64_t(1) << 40, std::int64_t(1) << 62})
+    {
+        for (const int origins : {1, 3, 1000})
+        {
+            std::vector<BodyId> ids(5000);
+            for (BodyId& id : ids)
+            {
+                id.origin = std::int64_t(random() % origins) + 7;
+                id.index = std::int64_t(random() % std::uint64_t(range));
+            }
+            check(ids);                     // repeats where range is small
+            ids[17] = BodyId();             // one without identity
+            check(ids);
+        }
     }
 }

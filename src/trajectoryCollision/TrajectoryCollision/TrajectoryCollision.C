@@ -206,8 +206,11 @@ void Foam::TrajectoryCollision<CloudType>::reportParcels
     scalar maxScale
 ) const
 {
-    reduce(minScale, minOp<scalar>());
-    reduce(maxScale, maxOp<scalar>());
+    {
+        trajectoryCollisionDetail::exchangeTime timing;
+        reduce(minScale, minOp<scalar>());
+        reduce(maxScale, maxOp<scalar>());
+    }
     if (maxScale < minScale)
     {
         return;     // no parcels yet

@@ -15,7 +15,6 @@ Description
 #include "foamEigen.H"
 #include "Pstream.H"
 
-#include <ctime>
 #include <numeric>
 
 // * * * * * * * * * * * * * * * Local helpers  * * * * * * * * * * * * * * //
@@ -24,14 +23,6 @@ namespace Foam
 {
 namespace trajectoryCollisionDetail
 {
-
-//- CPU time of the calling thread [s]
-inline scalar threadCpuTime()
-{
-    timespec t;
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return t.tv_sec + 1e-9*t.tv_nsec;
-}
 
 //- The box the wall faces are searched in for bodies in a step of dt:
 //  each body's sphere (at walls or against bodies, the larger) over
@@ -127,7 +118,10 @@ Foam::TrajectoryCollision<CloudType>::resolveCovered
         }
         const hardSphere::StepStatistics stats = resolve(dt, share);
         label left = resolver_.leftWallRegion();
-        reduce(left, sumOp<label>());
+        {
+            exchangeTime timing;
+            reduce(left, sumOp<label>());
+        }
         if (left == 0)
         {
             return stats;
@@ -193,8 +187,7 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
     using namespace trajectoryCollisionDetail;
 
     haloStep h;
-    buildHalo(packed, settings_.periodicShifts, dt, h);
-    bodies_.swap(h.bodies);
+    buildHalo(packed, settings_.periodicShifts, dt, bodies_, h);
 
     // The resting impulses carried to the next step, as they were, for a
     // step the check rejects
@@ -210,21 +203,24 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
     // Resting contacts are solved together, network by network across
     // processors only by the replicated step
     label resting = stats.restingContacts;
-    reduce(resting, sumOp<label>());
+    figures.copies = h.copies;
+    figures.copiesMax = h.copies;
+    figures.bytesMax = h.bytesSent;
+    figures.tainted = tainted;
+    {
+        exchangeTime timing;
+        reduce(resting, sumOp<label>());
+        reduce(figures.copies, sumOp<label>());
+        reduce(figures.copiesMax, maxOp<label>());
+        reduce(figures.bytesMax, maxOp<label>());
+        reduce(figures.tainted, sumOp<label>());
+    }
     holds = holds && resting == 0;
     if (resting > 0)
     {
         haloPause_ = 10;
     }
 
-    figures.copies = h.copies;
-    figures.copiesMax = h.copies;
-    figures.bytesMax = h.bytesSent;
-    figures.tainted = tainted;
-    reduce(figures.copies, sumOp<label>());
-    reduce(figures.copiesMax, maxOp<label>());
-    reduce(figures.bytesMax, maxOp<label>());
-    reduce(figures.tainted, sumOp<label>());
     if (!holds)
     {
         resolver_.carried() = carried;
@@ -324,6 +320,7 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
         reduce(meet, sumOp<label>());
     }
     const scalar cpuStart = threadCpuTime();
+    const scalar exchangeStart = exchangeTime::total();
 
     // nSubCycles() is const in the base class, but the step is resolved
     // here, once per time index, because this is the one hook that runs
@@ -352,6 +349,7 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
     // gravity (with buoyancy) adds in two steps, 2 |a| dt
     if (coeffs_.automaticRestingSpeed)
     {
+        exchangeTime timing;
         reduce(maxKick, maxOp<scalar>());
         settings_.restingSpeed = 4*maxKick;
     }
@@ -372,18 +370,26 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
     }
     accumulateErosion(figures.halo);
     figures.facesMax = wallFaces_.held();
-    reduce(figures.facesMax, maxOp<label>());
     figures.ownMin = figures.ownMax = local.size();
-    reduce(figures.ownMin, minOp<label>());
-    reduce(figures.ownMax, maxOp<label>());
+    {
+        exchangeTime timing;
+        reduce(figures.facesMax, maxOp<label>());
+        reduce(figures.ownMin, minOp<label>());
+        reduce(figures.ownMax, maxOp<label>());
+    }
 
     // Hand the outcome to the two half-steps through f
     handBack(local, a, bodyOf, dt);
 
-    const scalar cpu = threadCpuTime() - cpuStart;
+    // Its work: its CPU time less the time in its exchanges (there it also
+    // waits for the slowest processor)
+    const scalar exchange = exchangeTime::total() - exchangeStart;
+    const scalar cpu = threadCpuTime() - cpuStart - exchange;
     figures.cpuMin = figures.cpuMax = cpu;
+    figures.exchangeMax = exchange;
     reduce(figures.cpuMin, minOp<scalar>());
     reduce(figures.cpuMax, maxOp<scalar>());
+    reduce(figures.exchangeMax, maxOp<scalar>());
     report_.write(stats, cpu, settings_.restingSpeed > 0, gravity_, figures);
 }
 

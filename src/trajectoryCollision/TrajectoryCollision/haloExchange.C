@@ -58,8 +58,11 @@ void haloWidth
         r = max(r, max(b.radius, b.wallRadius));
         s = max(s, b.velocity.norm()*dt + 0.5*b.acceleration.norm()*sqr(dt));
     }
-    reduce(r, maxOp<scalar>());
-    reduce(s, maxOp<scalar>());
+    {
+        exchangeTime timing;
+        reduce(r, maxOp<scalar>());
+        reduce(s, maxOp<scalar>());
+    }
     h.halo = 2*r + 2*haloMargin*s;
     h.reach = haloMargin*s;
 }
@@ -148,17 +151,37 @@ List<labelList> whoNeeds
     }
     List<scalarField> boxes(Pstream::nProcs());
     boxes[me] = scalarField({lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z()});
-    Pstream::gatherList(boxes);
-    Pstream::scatterList(boxes);
+    {
+        exchangeTime timing;
+        Pstream::gatherList(boxes);
+        Pstream::scatterList(boxes);
+    }
     auto lower = [&](label q) { return hardSphere::Vector(boxes[q][0], boxes[q][1], boxes[q][2]); };
     auto upper = [&](label q) { return hardSphere::Vector(boxes[q][3], boxes[q][4], boxes[q][5]); };
 
-    // My parcels (by any image) within H of each neighbour's box, to it
-    const std::vector<hardSphere::Vector> shifts = hardSphere::periodicImages(periodic);
+    // My parcels (by any image) within H of each neighbour's box, to it.
+    // Neighbours: the processors whose box is within H of an image of
+    // mine (a processor's work grows with its neighbours, not with all)
+    const std::vector<hardSphere::Vector> images = hardSphere::periodicImages(periodic);
+    List<std::vector<hardSphere::Vector>> shiftsTo(Pstream::nProcs());
+    forAll(boxes, q)
+    {
+        if (q == me || nMine == 0 || boxes[q][0] > boxes[q][3]) continue;
+        for (const hardSphere::Vector& s : images)
+        {
+            const hardSphere::Vector lq = lower(q) - hardSphere::Vector::Constant(H);
+            const hardSphere::Vector uq = upper(q) + hardSphere::Vector::Constant(H);
+            if (((lo + s).array() <= uq.array()).all() && ((hi + s).array() >= lq.array()).all())
+            {
+                shiftsTo[q].push_back(s);
+            }
+        }
+    }
     List<packedRecords> toProc(Pstream::nProcs());
     forAll(boxes, q)
     {
-        if (q == me) continue;
+        const std::vector<hardSphere::Vector>& shifts = shiftsTo[q];
+        if (shifts.empty()) continue;
         DynamicList<scalar> near;
         for (const hardSphere::Vector& p : x)
         {
@@ -181,7 +204,8 @@ List<labelList> whoNeeds
     forAll(theirs, q)
     {
         const scalarField& y = theirs[q].scalars;
-        if (y.empty()) continue;
+        const std::vector<hardSphere::Vector>& shifts = shiftsTo[q];
+        if (y.empty() || shifts.empty()) continue;
         pointGrid grid(H);
         for (label k = 0; k + 2 < y.size(); k += 3)
         {
@@ -209,29 +233,27 @@ List<labelList> whoNeeds
 }
 
 
-//- The halo's bodies: own (mine, unpacked, in their packed order: the
-//  cloud's, by cell) and copies (received from each processor), each
-//  record unpacked once. (The core orders by identity where order
-//  matters.)
-void placeBodies
+//- The halo's bodies: after the own (unpacked in their packed order: the
+//  cloud's, by cell), the copies received from each processor, each record
+//  unpacked once. (The core orders by identity where order matters.)
+void appendCopies
 (
-    const std::vector<hardSphere::Body>& mine,
     const List<packedRecords>& received,
+    std::vector<hardSphere::Body>& bodies,
     haloStep& h
 )
 {
-    const label nMine = mine.size();
+    const label nMine = bodies.size();
     label n = nMine;
     forAll(received, proci)
     {
         n += nRecords<packedParcel>(received[proci]);
     }
-    h.bodies.resize(n);
+    bodies.resize(n);
     h.own.assign(n, 0);
     h.packedIndex.assign(n, -1);
     for (label i = 0; i < nMine; ++i)
     {
-        h.bodies[i] = mine[i];
         h.own[i] = 1;
         h.packedIndex[i] = i;
     }
@@ -243,7 +265,7 @@ void placeBodies
         h.receivedFrom[proci].setSize(nCopies);
         for (label k = 0; k < nCopies; ++k, ++i)
         {
-            h.bodies[i] = unpack<packedParcel>(received[proci], k).body();
+            bodies[i] = unpack<packedParcel>(received[proci], k).body();
             h.receivedFrom[proci][k] = i;
         }
     }
@@ -260,20 +282,22 @@ void Foam::trajectoryCollisionDetail::buildHalo
     const packedRecords& mine,
     const std::vector<hardSphere::Vector>& periodic,
     const scalar dt,
+    std::vector<hardSphere::Body>& bodies,
     haloStep& h
 )
 {
-    // This processor's parcels, unpacked once
+    // This processor's parcels, unpacked once: the first bodies (into the
+    // storage of the previous step's)
     const label nMine = nRecords<packedParcel>(mine);
-    std::vector<hardSphere::Body> own(nMine);
+    bodies.resize(nMine);
     for (label i = 0; i < nMine; ++i)
     {
-        own[i] = unpack<packedParcel>(mine, i).body();
+        bodies[i] = unpack<packedParcel>(mine, i).body();
     }
 
-    haloWidth(own, dt, h);
+    haloWidth(bodies, dt, h);
     label positionBytes = 0;
-    const List<labelList> needs = whoNeeds(own, periodic, h.halo, positionBytes);
+    const List<labelList> needs = whoNeeds(bodies, periodic, h.halo, positionBytes);
 
     List<packedRecords> toProc(Pstream::nProcs());
     forAll(needs, proci)
@@ -287,19 +311,9 @@ void Foam::trajectoryCollisionDetail::buildHalo
     const List<packedRecords> received = exchangeRecords(toProc, h.bytesSent);
     h.bytesSent += positionBytes;
 
-    placeBodies(own, received, h);
-    labelList localOf(nMine, -1);
-    for (std::size_t i = 0; i < h.own.size(); ++i)
-    {
-        if (h.own[i]) localOf[h.packedIndex[i]] = i;
-    }
-    h.copies = label(h.bodies.size()) - nMine;
-    h.sentTo.setSize(Pstream::nProcs());
-    forAll(needs, proci)
-    {
-        h.sentTo[proci].setSize(needs[proci].size());
-        forAll(needs[proci], k) h.sentTo[proci][k] = localOf[needs[proci][k]];
-    }
+    appendCopies(received, bodies, h);
+    h.copies = label(bodies.size()) - nMine;
+    h.sentTo = needs;      // an own body's index is its packed index
 }
 
 
@@ -384,6 +398,7 @@ bool Foam::trajectoryCollisionDetail::haloHolds
         travel = max(travel, speed*dt + 0.5*bodies[i].acceleration.norm()*sqr(dt));
     }
     label bad = tainted + (travel > h.reach);
+    exchangeTime timing;
     reduce(bad, sumOp<label>());
     return bad == 0;
 }

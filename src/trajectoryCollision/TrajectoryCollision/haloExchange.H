@@ -47,8 +47,7 @@ namespace trajectoryCollisionDetail
 //  copies of others' (own first, in their packed order)
 struct haloStep
 {
-    std::vector<hardSphere::Body> bodies;   //!< (may be moved out to resolve)
-    std::vector<char> own;
+    std::vector<char> own;              //!< of the step's bodies
     std::vector<label> packedIndex;    //!< own: index in the packed parcels
 
     //- Own bodies sent as copies to each processor, in the order sent
@@ -63,13 +62,15 @@ struct haloStep
     label bytesSent = 0;
 };
 
-//- Build the step's bodies from this processor's packed parcels (the
-//  periodic translations of the case given), exchanging the copies
+//- Build the step's bodies (own, then copies) from this processor's
+//  packed parcels (the periodic translations of the case given),
+//  exchanging the copies
 void buildHalo
 (
     const packedRecords& mine,
     const std::vector<hardSphere::Vector>& periodic,
     const scalar dt,
+    std::vector<hardSphere::Body>& bodies,
     haloStep& h
 );
 

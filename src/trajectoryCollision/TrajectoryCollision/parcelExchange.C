@@ -11,6 +11,8 @@
 #include "UIPstream.H"
 #include "UOPstream.H"
 
+#include <ctime>
+
 namespace
 {
 
@@ -45,6 +47,33 @@ struct packedImpact
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::trajectoryCollisionDetail::threadCpuTime()
+{
+    timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec + 1e-9*t.tv_nsec;
+}
+
+
+Foam::scalar Foam::trajectoryCollisionDetail::exchangeTime::total_ = 0;
+int Foam::trajectoryCollisionDetail::exchangeTime::depth_ = 0;
+
+
+Foam::trajectoryCollisionDetail::exchangeTime::exchangeTime()
+:
+    start_(depth_++ == 0 ? threadCpuTime() : 0)
+{}
+
+
+Foam::trajectoryCollisionDetail::exchangeTime::~exchangeTime()
+{
+    if (--depth_ == 0)
+    {
+        total_ += threadCpuTime() - start_;
+    }
+}
+
 
 ::hardSphere::Body
 Foam::trajectoryCollisionDetail::packedParcel::body() const
@@ -94,6 +123,7 @@ namespace
 
 void Foam::trajectoryCollisionDetail::allGather(List<packedRecords>& all)
 {
+    exchangeTime timing;
     if (!Pstream::parRun())
     {
         return;
@@ -178,7 +208,10 @@ void Foam::trajectoryCollisionDetail::exchangePredictions
     }
 
     label count = wallOverlaps;
-    reduce(count, sumOp<label>());
+    {
+        exchangeTime timing;
+        reduce(count, sumOp<label>());
+    }
     wallOverlaps = count;
 }
 
@@ -190,6 +223,7 @@ Foam::trajectoryCollisionDetail::exchangeRecords
     label& bytes
 )
 {
+    exchangeTime timing;
     PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
     bytes = 0;
     forAll(toProc, proci)
@@ -265,6 +299,7 @@ void Foam::trajectoryCollisionDetail::exchangeImpacts
 
 void Foam::trajectoryCollisionDetail::sumOverProcessors(hardSphere::StepStatistics& s)
 {
+    exchangeTime timing;
     labelList counts
     ({
         label(s.pairCollisions), label(s.wallCollisions), label(s.cappedEvents),

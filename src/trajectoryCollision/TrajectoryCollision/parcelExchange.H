@@ -225,6 +225,30 @@ struct packedEvent
 
 // The exchanges
 
+    //- CPU time of the calling thread [s]
+    scalar threadCpuTime();
+
+    //- Counts the CPU time this processor spends in the model's exchanges
+    //  while one is in scope (scopes nest: the outermost counts). It
+    //  includes the time it waits there for the others: MPI polls while it
+    //  waits, so the thread's CPU clock runs on; the model's work is its
+    //  CPU time less this (see TrajectoryCollision::resolveStep).
+    class exchangeTime
+    {
+        static scalar total_;
+        static int depth_;
+        scalar start_;
+
+    public:
+        exchangeTime();
+        ~exchangeTime();
+        exchangeTime(const exchangeTime&) = delete;
+        void operator=(const exchangeTime&) = delete;
+
+        //- CPU time in exchanges so far on this processor [s]
+        static scalar total() { return total_; }
+    };
+
     //- Every processor's records on every processor: all[Pstream::
     //  myProcNo()] is sent to each of the others, theirs received in place
     void allGather(List<packedRecords>& all);

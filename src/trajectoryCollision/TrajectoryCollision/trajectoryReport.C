@@ -75,7 +75,8 @@ std::vector<Foam::trajectoryReport::column> Foam::trajectoryReport::columns
         count("facesMax", p.facesMax, "most wall faces", P),
         count("tainted", p.tainted, "tainted", P),
         count("cluster", s.largestCluster, "largest cluster", A),
-        count("settled", s.settled, "settled", G)
+        count("settled", s.settled, "settled", G),
+        value("exchangeMax", p.exchangeMax, "exchanges max", P, " ms", 1e3)
     };
 }
 
@@ -152,7 +153,8 @@ void Foam::trajectoryReport::openFile(const std::vector<column>& cols)
         << ": cumulative pair, wall, capped, tc, bias, dissipated" << nl
         << "# resting: contacts resolved as resting (plastic) contacts in the"
         << " step; sweeps: sweeps their solution took;" << nl
-        << "# cpu: CPU time of the model in the step (this processor) [s]"
+        << "# cpu: CPU time of the model's work in the step (this processor;"
+        << " decomposed: less the time in its exchanges) [s]"
         << nl
         << "# redone, unsolved: resting solutions the energy guard redid by"
         << " plain Gauss-Seidel, or left to the collisions (kinetic energy"
@@ -171,6 +173,8 @@ void Foam::trajectoryReport::openFile(const std::vector<column>& cols)
         << " its pair collisions and resting contacts; decomposed: on one"
         << " processor, its own parcels and copies);"
         << " settled: bounce series that ended in the step" << nl
+        << "# exchangeMax: most CPU time one processor spent in the model's"
+        << " exchanges, waiting for the others included [s]" << nl
         << "#";
     for (const column& c : cols)
     {

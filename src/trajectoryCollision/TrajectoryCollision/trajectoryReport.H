@@ -47,6 +47,8 @@ struct parallelFigures
     label facesMax = 0;      //!< most wall faces one processor held
     scalar cpuMin = 0;       //!< the model's CPU time, least of one processor
     scalar cpuMax = 0;       //!< the model's CPU time, most of one processor
+    scalar exchangeMax = 0;  //!< CPU time in the model's exchanges (waiting
+                             //   for the others included), most of one
 };
 
 

@@ -5,6 +5,7 @@
 
 #include "trajectoryWallFaces.H"
 #include "foamEigen.H"
+#include "parcelExchange.H"
 #include "wallPolyPatch.H"
 #include "symmetryPolyPatch.H"
 #include "symmetryPlanePolyPatch.H"
@@ -251,7 +252,10 @@ void Foam::trajectoryWallFaces::fetch
         }
     }
     labelList sizes;
-    requests.finishedSends(sizes);
+    {
+        trajectoryCollisionDetail::exchangeTime timing;
+        requests.finishedSends(sizes);
+    }
 
     // Answer with the own faces in the regions asked for
     PstreamBuffers replies(Pstream::commsTypes::nonBlocking);
@@ -275,7 +279,10 @@ void Foam::trajectoryWallFaces::fetch
         UOPstream os(proci, replies);
         answer.write(os);
     }
-    replies.finishedSends(sizes);
+    {
+        trajectoryCollisionDetail::exchangeTime timing;
+        replies.finishedSends(sizes);
+    }
 
     if (!changed)
     {
@@ -339,8 +346,11 @@ void Foam::trajectoryWallFaces::cover
         next.include(target);
         vector lower = trajectoryCollisionDetail::toFoam(next.lower);
         vector upper = trajectoryCollisionDetail::toFoam(next.upper);
-        reduce(lower, minOp<vector>());
-        reduce(upper, maxOp<vector>());
+        {
+            trajectoryCollisionDetail::exchangeTime timing;
+            reduce(lower, minOp<vector>());
+            reduce(upper, maxOp<vector>());
+        }
         next.lower = trajectoryCollisionDetail::toEigen(lower);
         next.upper = trajectoryCollisionDetail::toEigen(upper);
         oversized_ = 0;
@@ -366,7 +376,10 @@ void Foam::trajectoryWallFaces::cover
     const bool changed =
         next.lower != region_.lower || next.upper != region_.upper;
     label anyChanged = changed;
-    reduce(anyChanged, sumOp<label>());
+    {
+        trajectoryCollisionDetail::exchangeTime timing;
+        reduce(anyChanged, sumOp<label>());
+    }
     if (anyChanged == 0)
     {
         return;
