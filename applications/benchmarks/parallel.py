@@ -17,9 +17,13 @@ oversubscribed; MPI yields while idle (OMPI_MCA_mpi_yield_when_idle 1) so
 that the CPU times below count work, not waiting.
 
 Figures, per step (from the end of the first step to the end of the last):
-  model cpu    the model's own CPU time (collisions.dat cpuMin, cpuMax:
-               least and most over the ranks), and the most over the ranks
+  model cpu    the CPU time of the model's own work (collisions.dat cpuMin,
+               cpuMax: least and most over the ranks; decomposed, less the
+               time in the model's exchanges), and the most over the ranks
                against the serial figure
+  exchanges    the most CPU time one rank spent in the model's exchanges
+               (collisions.dat exchangeMax): there it waits for the others
+               (MPI polls), so it is mostly the imbalance of the ranks' work
   solver       the master's ExecutionTime per step (CPU), with the model
                and with `none` on the same ranks in the same run, and their
                ratio
@@ -86,6 +90,7 @@ def run(model, n, steps, parcels, L, nProcs, factor, work, repeat):
             rows = read_collisions(case)[1:]
             col = lambda c: [r[c] for r in rows]  # noqa: E731
             row.update(cpuMin=mean(col("cpuMin")), cpuMax=mean(col("cpuMax")),
+                       exchangeMax=mean(col("exchangeMax")),
                        copiesMax=mean(col("copiesMax")), ownMax=mean(col("ownMax")),
                        bytesMax=mean(col("bytesMax")), replicated=sum(col("replicated")),
                        tainted=sum(col("tainted")), steps=len(rows))
@@ -136,9 +141,9 @@ def main():
     vmax = max(math.sqrt(sum(u*u for u in p.U)) for p in parcels)
 
     print("| step | ranks | model | model cpu per rank [ms/step] (min - max) | max / serial "
-          "| solver [ms/step] | none [ms/step] | x none | own (fullest rank) | copies (most) "
+          "| exchanges (most) [ms/step] | solver [ms/step] | none [ms/step] | x none | own (fullest rank) | copies (most) "
           "| copies / own | bytes sent (most) | replicated steps |")
-    print("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    print("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     serialCost = {}
     for factor in args.factors:
         serial = None
@@ -152,8 +157,9 @@ def main():
                 ratio = r["cpuMax"]/serial if serial else float("nan")
                 copies = r["copiesMax"] if ranks > 1 else 0
                 own = r["ownMax"] if ranks > 1 else n
-                print("| %g d | %d | %s | %.1f - %.1f | %.2f | %.1f | %.1f | %.2f | %d | %d | %.3f | %d | %d / %d |"
+                print("| %g d | %d | %s | %.1f - %.1f | %.2f | %.1f | %.1f | %.1f | %.2f | %d | %d | %.3f | %d | %d / %d |"
                       % (0.1*factor, ranks, model, 1e3*r["cpuMin"], 1e3*r["cpuMax"], ratio,
+                         1e3*r["exchangeMax"],
                          1e3*r["solver"], 1e3*none["solver"], r["solver"]/none["solver"],
                          own, copies, copies/own, r["bytesMax"] if ranks > 1 else 0,
                          r["replicated"] if ranks > 1 else 0, r["steps"]), flush=True)
