@@ -113,8 +113,16 @@ class ContactPrediction
         const double size = a.acceleration.norm();
         std::optional<WallTouch> best;
         int bestFace = -1;
+        // At the start of the step, also: did the previous step end with
+        // the body inside a wall (among the faces its path meets)?
+        const bool checkInside = startOverlaps_ && now == 0 && scene_.counts(i);
+        bool inside = false;
         scene_.queryFaces(scene_.sweptBox(i), [&](int f)
         {
+            if (checkInside && !inside)
+            {
+                inside = StepScene::insideFace(scene_.faces[f], a.position, a.wallRadius, 1e-6);
+            }
             const auto touch = wallContact(
                 scene_.faces[f], x, v, a.acceleration, a.wallRadius, scene_.dt - now);
             if (!touch || (best && touch->time >= best->time)) return;
@@ -141,7 +149,16 @@ class ContactPrediction
         {
             queue_.push({now + best->time, i, -bestFace - 1, a.count, 0, best->normal, 0});
         }
+        if (inside)
+        {
+            ++*startOverlaps_;
+        }
     }
+
+    //- Where the bodies predicted at the start of the step that are inside
+    //  a wall (by more than 1e-6 of their radius) are counted (null: not
+    //  counted)
+    long* startOverlaps_ = nullptr;
 
 public:
     ContactPrediction(StepScene& scene, const RestingStep& resting, EventQueue& queue)
@@ -163,6 +180,9 @@ public:
         walls(i, now);
     }
 
+    //- Count the bodies predicted at time 0 that start inside a wall (the
+    //  end-of-step check of the previous step) in *counter (null: stop)
+    void countStartOverlaps(long* counter) { startOverlaps_ = counter; }
 };
 
 } // namespace hardSphere

@@ -340,17 +340,6 @@ public:
         const int first = share ? std::max(0, share->first) : 0;
         const int last = share ? std::min(n, share->last) : n;
 
-        // The end-of-step check of the previous step: bodies inside a wall
-        if (!scene_.faces.empty())
-        {
-            for (int i = first; i < last; ++i)
-            {
-                const BodyState& s = scene_.states[i];
-                stats_.wallOverlaps +=
-                    scene_.counts(i) && scene_.insideWall(s.position, s.wallRadius, 1e-6);
-            }
-        }
-
         scene_.setImages(settings.periodicShifts);
         scene_.buildBodyGrid(bodies);
         const bool restingOn = settings.restingSpeed > 0;
@@ -360,7 +349,11 @@ public:
             scene_.buildBodyGrid(bodies);   // new velocities, new paths
         }
 
+        // The first predictions also count the bodies the previous step
+        // left inside a wall (its end-of-step check)
+        predict_.countStartOverlaps(&stats_.wallOverlaps);
         predictFirst(first, last, share);
+        predict_.countStartOverlaps(nullptr);
         if (settings.ordered)
         {
             runOrdered();

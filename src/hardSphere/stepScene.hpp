@@ -199,19 +199,23 @@ struct StepScene
         Box box;
         box.include(x);
         box.grow(r);
-        const double limit = (1 - tolerance)*r;
         bool inside = false;
         queryFaces(box, [&](int f)
         {
-            const WallFace& face = faces[f];
-            // the distance to the polygon is at least that to its plane
-            // (less a warped face's warp)
-            if (!inside && std::abs((x - face.centre).dot(face.normal)) < limit + face.warp)
-            {
-                inside = distanceToFace(face, x) < limit;
-            }
+            inside = inside || insideFace(faces[f], x, r, tolerance);
         });
         return inside;
+    }
+
+    //- Is a sphere (centre x, radius r) inside the wall face by more than
+    //  tolerance r?
+    static bool insideFace(const WallFace& face, const Vector& x, double r, double tolerance)
+    {
+        const double limit = (1 - tolerance)*r;
+        // the distance to the polygon is at least that to its plane (less
+        // a warped face's warp)
+        return std::abs((x - face.centre).dot(face.normal)) < limit + face.warp
+            && distanceToFace(face, x) < limit;
     }
 
     //- All images: sums of -1, 0, +1 times each periodic shift

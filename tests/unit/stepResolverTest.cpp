@@ -644,3 +644,36 @@ TEST(StepScene, OrderOfIdentitiesIsTheSortedOrder)
         }
     }
 }
+
+// The count of bodies that start a step inside a wall (the previous step's
+// end-of-step check, taken with the first predictions) is the count of
+// those StepResolver::insideWall finds: spheres at random depths into the
+// walls of a box, some inside by more than 1e-6 r, some by less, some
+// touching from outside, moving or at rest, a few of them at corners.
+TEST(StepResolver, WallOverlapsAtTheStartAreThoseInsideAWall)
+{
+    const double L = 0.01, r = 0.0005;
+    std::mt19937 random(9);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<Body> bodies;
+    for (int k = 0; k < 300; ++k)
+    {
+        Vector x = Vector(u(random), u(random), u(random))*(L - 2*r) + Vector::Constant(r);
+        const int axis = k % 3;
+        const double depth = r*(k % 4 == 0 ? 0.5*u(random) : k % 4 == 1 ? 1e-7*u(random)
+                                 : k % 4 == 2 ? 1e-5 : -0.1*u(random));
+        x[axis] = (k % 2 ? r - depth : L - r + depth);
+        if (k % 17 == 0) x[(axis + 1) % 3] = r - depth;       // at an edge
+        Vector v = k % 5 == 0 ? Vector::Zero() : Vector(u(random) - 0.5, u(random) - 0.5, u(random) - 0.5);
+        bodies.push_back(makeBody(x, v, r, 1e-6));
+    }
+    StepResolver resolver;
+    resolver.setWalls(boxWalls(Vector::Zero(), Vector::Constant(L)));
+    long expected = 0;
+    for (const Body& b : bodies) expected += resolver.insideWall(b.position, r, 1e-6);
+    std::vector<BodyOutcome> outcomes;
+    const StepStatistics stats = resolver.resolve(bodies, 1e-5, settingsWith(0.9, 0.3), outcomes);
+    EXPECT_EQ(stats.wallOverlaps, expected);
+    EXPECT_GT(expected, 100);
+    EXPECT_LT(expected, 250);
+}

@@ -182,7 +182,8 @@ Foam::scalar Foam::TrajectoryCollision<CloudType>::packParcels
         }
         // Its radius against the other parcels: that of one sphere of its
         // particles' volume (equivalentVolume), or of one particle
-        const scalar scale = coeffs_.equivalentVolume ? cbrt(nParticle) : 1.0;
+        const scalar scale =
+            coeffs_.equivalentVolume && nParticle != 1 ? cbrt(nParticle) : 1.0;
         minScale = min(minScale, scale);
         maxScale = max(maxScale, scale);
         a[n] =
