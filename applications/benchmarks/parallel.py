@@ -33,7 +33,9 @@ Figures, per step (from the end of the first step to the end of the last):
                their histories)
   replicated   steps the halo check rejected (resolved replicated)
 Each case runs --repeat times and the fastest run counts (single runs
-scatter by +-30 % on a shared virtual machine).
+scatter by +-30 % on a shared virtual machine); the runs go in rounds,
+every case once a round, so that a drift of the machine's speed during
+the script reaches all rows alike.
 
 Then a projection to 16 .. 1024 ranks of a 1e6-parcel scene of the same
 kind (not run): see project().
@@ -67,7 +69,7 @@ def mean(values):
     return sum(values)/len(values) if values else float("nan")
 
 
-def run(model, n, steps, parcels, L, nProcs, factor, work, repeat):
+def prepare(model, n, steps, parcels, L, nProcs, factor, work):
     name, coeffs = MODELS[model]
     cells = max(1, int(round(L/dilute.CELL)))
     dt = dilute.DT*factor
@@ -78,25 +80,28 @@ def run(model, n, steps, parcels, L, nProcs, factor, work, repeat):
         patchInteraction=dilute.REBOUND)
     case.write(parcels)
     case.prepare()
-    best = None
-    for _ in range(repeat):
-        if nProcs > 1:
-            case.solveParallel(nProcs, method(nProcs), reconstruct=False)
-        else:
-            case.solve()
-        ex = [float(x) for x in dilute.EXEC.findall(case.log)]
-        row = {"solver": (ex[-1] - ex[0])/(len(ex) - 1)}
-        if name == "trajectory":
-            rows = read_collisions(case)[1:]
-            col = lambda c: [r[c] for r in rows]  # noqa: E731
-            row.update(cpuMin=mean(col("cpuMin")), cpuMax=mean(col("cpuMax")),
-                       exchangeMax=mean(col("exchangeMax")),
-                       copiesMax=mean(col("copiesMax")), ownMax=mean(col("ownMax")),
-                       bytesMax=mean(col("bytesMax")), replicated=sum(col("replicated")),
-                       tainted=sum(col("tainted")), steps=len(rows))
-        if best is None or row["solver"] < best["solver"]:
-            best = row
-    return best
+    case.model = name
+    case.nProcs = nProcs
+    return case
+
+
+def measure(case):
+    """One run of a prepared case: its figures per step."""
+    if case.nProcs > 1:
+        case.solveParallel(case.nProcs, method(case.nProcs), reconstruct=False)
+    else:
+        case.solve()
+    ex = [float(x) for x in dilute.EXEC.findall(case.log)]
+    row = {"solver": (ex[-1] - ex[0])/(len(ex) - 1)}
+    if case.model == "trajectory":
+        rows = read_collisions(case)[1:]
+        col = lambda c: [r[c] for r in rows]  # noqa: E731
+        row.update(cpuMin=mean(col("cpuMin")), cpuMax=mean(col("cpuMax")),
+                   exchangeMax=mean(col("exchangeMax")),
+                   copiesMax=mean(col("copiesMax")), ownMax=mean(col("ownMax")),
+                   bytesMax=mean(col("bytesMax")), replicated=sum(col("replicated")),
+                   tainted=sum(col("tainted")), steps=len(rows))
+    return row
 
 
 def project(n1, cost, factor, H, N=1e6):
@@ -144,13 +149,29 @@ def main():
           "| exchanges (most) [ms/step] | solver [ms/step] | none [ms/step] | x none | own (fullest rank) | copies (most) "
           "| copies / own | bytes sent (most) | replicated steps |")
     print("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    # Every case prepared first, then run in rounds (each round runs every
+    # case once): a drift of the machine's speed over the script's minutes
+    # then reaches every row alike. The fastest run of each case counts.
+    cases = {}
+    for factor in args.factors:
+        for ranks in args.ranks:
+            for model in models:
+                cases[(factor, ranks, model)] = prepare(model, n, args.steps, parcels, L,
+                                                        ranks, factor, args.work)
+    best = {}
+    for _ in range(args.repeat):
+        for key, case in cases.items():
+            row = measure(case)
+            if key not in best or row["solver"] < best[key]["solver"]:
+                best[key] = row
+
     serialCost = {}
     for factor in args.factors:
         serial = None
         for ranks in args.ranks:
-            none = run("none", n, args.steps, parcels, L, ranks, factor, args.work, args.repeat)
+            none = best[(factor, ranks, "none")]
             for model in models[1:]:
-                r = run(model, n, args.steps, parcels, L, ranks, factor, args.work, args.repeat)
+                r = best[(factor, ranks, model)]
                 if ranks == 1 and model == "trajectory":
                     serial = r["cpuMax"]
                     serialCost[factor] = serial/n

@@ -110,38 +110,38 @@ void Foam::TrajectoryCollision<CloudType>::checkCase() const
 
 
 template<class CloudType>
-Foam::trajectoryCollisionDetail::packedParcel
-Foam::TrajectoryCollision<CloudType>::packParcel
+::hardSphere::Body
+Foam::TrajectoryCollision<CloudType>::parcelBody
 (
     const parcelType& p,
     const scalar scale,
     const vector& a
 ) const
 {
-    trajectoryCollisionDetail::packedParcel r;
-    r.position = p.position();
-    r.velocity = p.U();
-    r.angularVelocity =
-        settings_.rotation
-      ? vector(p.angularMomentum()/p.momentOfInertia())
-      : vector(Zero);       // rotation false: spins neither used nor set
-    r.radius = 0.5*p.d()*scale;
-    r.mass = p.mass()*p.nParticle();
-    r.origProc = p.origProc();
-    r.origId = p.origId();
-    r.wallRadius = 0.5*p.d();
-    r.nParticle = p.nParticle();
-    r.acceleration = a;
-    return r;
+    using trajectoryCollisionDetail::toEigen;
+    hardSphere::Body b;
+    b.position = toEigen(p.position());
+    b.velocity = toEigen(p.U());
+    if (settings_.rotation)     // rotation false: spins neither used nor set
+    {
+        b.angularVelocity = toEigen(p.angularMomentum()/p.momentOfInertia());
+    }
+    b.radius = 0.5*p.d()*scale;
+    b.mass = p.mass()*p.nParticle();
+    b.id = {std::int64_t(p.origProc()), std::int64_t(p.origId())};
+    b.wallRadius = 0.5*p.d();
+    b.particles = p.nParticle();
+    b.acceleration = toEigen(a);
+    return b;
 }
 
 
 template<class CloudType>
-Foam::scalar Foam::TrajectoryCollision<CloudType>::packParcels
+Foam::scalar Foam::TrajectoryCollision<CloudType>::parcelBodies
 (
     CloudType& cloud,
     const scalar dt,
-    trajectoryCollisionDetail::packedRecords& packed,
+    std::vector<hardSphere::Body>& bodies,
     vectorField& a,
     std::vector<parcelType*>& local
 ) const
@@ -158,7 +158,7 @@ Foam::scalar Foam::TrajectoryCollision<CloudType>::packParcels
     // Their collision force and torque are zeroed here, in the one pass
     // over the cloud; only the parcels the step changes are visited again
     // (through their pointers), to set them.
-    setSize<packedParcel>(packed, cloud.size());
+    bodies.resize(cloud.size());
     a.setSize(cloud.size());
     local.resize(cloud.size());
     scalar maxKick = 0;
@@ -191,7 +191,7 @@ Foam::scalar Foam::TrajectoryCollision<CloudType>::packParcels
           ? vector(g*(1 - rhoc[p.cell()]/p.rho()))
           : vector(Zero);
         maxKick = max(maxKick, 0.5*dt*mag(a[n]));
-        pack(packParcel(p, scale, a[n]), packed, n);
+        bodies[n] = parcelBody(p, scale, a[n]);
         ++n;
     }
 

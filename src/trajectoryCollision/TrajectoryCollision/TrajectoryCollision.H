@@ -310,21 +310,23 @@ class TrajectoryCollision
         //  of other clouds on the mesh (no collisions across clouds)
         void checkCase() const;
 
-        //- Zero the parcels' f and torque and pack them (a: each parcel's
-        //  acceleration, local: the parcels, in the packed order); returns
-        //  the largest half-step kick 0.5 dt |a|
-        scalar packParcels
+        //- Zero the parcels' f and torque and give them to the core as
+        //  bodies (a: each parcel's acceleration, local: the parcels, in
+        //  the order of the bodies: the cloud's); returns the largest
+        //  half-step kick 0.5 dt |a|
+        scalar parcelBodies
         (
             CloudType& cloud,
             const scalar dt,
-            trajectoryCollisionDetail::packedRecords& packed,
+            std::vector<hardSphere::Body>& bodies,
             vectorField& a,
             std::vector<parcelType*>& local
         ) const;
 
-        //- The parcel's record (scale: d_p/d; a: its acceleration); stops
-        //  on a parcel whose nParticle is not finite and > 0
-        trajectoryCollisionDetail::packedParcel packParcel
+        //- The parcel as the core's body (scale: d_p/d; a: its
+        //  acceleration); stops on a parcel whose nParticle is not finite
+        //  and > 0
+        hardSphere::Body parcelBody
         (
             const parcelType& p,
             const scalar scale,
@@ -356,12 +358,12 @@ class TrajectoryCollision
             const hardSphere::WarmStartCache* carriedBefore = nullptr
         ) const;
 
-        //- Every processor resolves every parcel (packed: this processor's,
-        //  consumed; bodyOf: each one's index in bodies_)
+        //- Every processor resolves every parcel (this processor's: the
+        //  first nMine of bodies_; bodyOf: each one's index in bodies_)
         hardSphere::StepStatistics resolveReplicated
         (
             const scalar dt,
-            trajectoryCollisionDetail::packedRecords& packed,
+            const label nMine,
             labelList& bodyOf
         ) const;
 
@@ -372,10 +374,11 @@ class TrajectoryCollision
         //- This processor resolves its own parcels with copies of those
         //  within reach (haloExchange.H); false when the check rejects
         //  the step (then nothing is changed but figures)
+        //  (its own parcels: the first nMine of bodies_, kept there)
         bool resolveHalo
         (
             const scalar dt,
-            const trajectoryCollisionDetail::packedRecords& packed,
+            const label nMine,
             labelList& bodyOf,
             hardSphere::StepStatistics& stats,
             parallelFigures& figures

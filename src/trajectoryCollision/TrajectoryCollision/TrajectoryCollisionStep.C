@@ -136,7 +136,7 @@ template<class CloudType>
 Foam::TrajectoryCollision<CloudType>::resolveReplicated
 (
     const scalar dt,
-    trajectoryCollisionDetail::packedRecords& packed,
+    const label nMine,
     labelList& bodyOf
 ) const
 {
@@ -145,8 +145,7 @@ Foam::TrajectoryCollision<CloudType>::resolveReplicated
     // Every processor's parcels, in processor order, each processor's in
     // its cloud's order (by cell): near parcels near in memory. The core
     // orders by identity where order matters.
-    const label nMine = nRecords<packedParcel>(packed);
-    const label myStart = gatherBodies(packed, bodies_);
+    const label myStart = gatherBodies(bodies_, nMine);
     bodyOf.setSize(nMine);
     forAll(bodyOf, k)
     {
@@ -178,7 +177,7 @@ template<class CloudType>
 bool Foam::TrajectoryCollision<CloudType>::resolveHalo
 (
     const scalar dt,
-    const trajectoryCollisionDetail::packedRecords& packed,
+    const label nMine,
     labelList& bodyOf,
     hardSphere::StepStatistics& stats,
     parallelFigures& figures
@@ -187,7 +186,8 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
     using namespace trajectoryCollisionDetail;
 
     haloStep h;
-    buildHalo(packed, settings_.periodicShifts, dt, bodies_, h);
+    bodies_.resize(nMine);
+    buildHalo(settings_.periodicShifts, dt, bodies_, h);
 
     // The resting impulses carried to the next step, as they were, for a
     // step the check rejects
@@ -227,14 +227,7 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
         return false;
     }
     sumOverProcessors(stats);
-    bodyOf.setSize(nRecords<packedParcel>(packed));
-    for (std::size_t i = 0; i < h.own.size(); ++i)
-    {
-        if (h.own[i])
-        {
-            bodyOf[h.packedIndex[i]] = i;
-        }
-    }
+    bodyOf = identity(nMine);       // the own bodies come first, in order
     return true;
 }
 
@@ -340,10 +333,10 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
         sorted_ = true;
     }
 
-    packedRecords packed;
     vectorField a;
     std::vector<parcelType*> local;
-    scalar maxKick = packParcels(cloud, dt, packed, a, local);
+    scalar maxKick = parcelBodies(cloud, dt, bodies_, a, local);
+    const label nMine = local.size();
 
     // Resting contacts: by default those approaching slower than what
     // gravity (with buoyancy) adds in two steps, 2 |a| dt
@@ -363,10 +356,10 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
     hardSphere::StepStatistics stats;
     const bool tryHalo = figures.parallel && coeffs_.halo && haloPause_ == 0;
     haloPause_ = max(haloPause_ - 1, label(0));
-    figures.halo = tryHalo && resolveHalo(dt, packed, bodyOf, stats, figures);
+    figures.halo = tryHalo && resolveHalo(dt, nMine, bodyOf, stats, figures);
     if (!figures.halo)
     {
-        stats = resolveReplicated(dt, packed, bodyOf);
+        stats = resolveReplicated(dt, nMine, bodyOf);
     }
     accumulateErosion(figures.halo);
     figures.facesMax = wallFaces_.held();

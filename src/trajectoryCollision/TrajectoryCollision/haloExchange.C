@@ -67,8 +67,8 @@ void haloWidth
     h.reach = haloMargin*s;
 }
 
-//- Points in cells of size h (a hash grid): which lie within H of x along
-//  every axis (H <= h)?
+//- Points in cells of size h (a hash grid): does one lie within H of x
+//  (H <= h)?
 class pointGrid
 {
     scalar h_;
@@ -106,7 +106,7 @@ public:
                     if (it == cells_.end()) continue;
                     for (const hardSphere::Vector& y : it->second)
                     {
-                        if ((x - y).cwiseAbs().maxCoeff() <= H) return true;
+                        if ((x - y).squaredNorm() <= H*H) return true;
                     }
                 }
         return false;
@@ -126,7 +126,7 @@ bool nearBox
 }
 
 //- To each processor: the indices (into mine) of the parcels it needs: those
-//  within H (along every axis) of one of its parcels, periodic images
+//  within H of one of its parcels (centre to centre), periodic images
 //  included. Found through the processors' boxes (gathered: six scalars a
 //  processor) and the positions of the parcels near each neighbour's box
 //  (sent to that neighbour only).
@@ -251,12 +251,7 @@ void appendCopies
     }
     bodies.resize(n);
     h.own.assign(n, 0);
-    h.packedIndex.assign(n, -1);
-    for (label i = 0; i < nMine; ++i)
-    {
-        h.own[i] = 1;
-        h.packedIndex[i] = i;
-    }
+    std::fill(h.own.begin(), h.own.begin() + nMine, 1);
     h.receivedFrom.setSize(Pstream::nProcs());
     label i = nMine;
     forAll(received, proci)
@@ -279,22 +274,13 @@ void appendCopies
 
 void Foam::trajectoryCollisionDetail::buildHalo
 (
-    const packedRecords& mine,
     const std::vector<hardSphere::Vector>& periodic,
     const scalar dt,
     std::vector<hardSphere::Body>& bodies,
     haloStep& h
 )
 {
-    // This processor's parcels, unpacked once: the first bodies (into the
-    // storage of the previous step's)
-    const label nMine = nRecords<packedParcel>(mine);
-    bodies.resize(nMine);
-    for (label i = 0; i < nMine; ++i)
-    {
-        bodies[i] = unpack<packedParcel>(mine, i).body();
-    }
-
+    const label nMine = bodies.size();
     haloWidth(bodies, dt, h);
     label positionBytes = 0;
     const List<labelList> needs = whoNeeds(bodies, periodic, h.halo, positionBytes);
@@ -305,7 +291,7 @@ void Foam::trajectoryCollisionDetail::buildHalo
         setSize<packedParcel>(toProc[proci], needs[proci].size());
         forAll(needs[proci], k)
         {
-            pack(unpack<packedParcel>(mine, needs[proci][k]), toProc[proci], k);
+            pack(packedParcel::of(bodies[needs[proci][k]]), toProc[proci], k);
         }
     }
     const List<packedRecords> received = exchangeRecords(toProc, h.bytesSent);
@@ -313,7 +299,7 @@ void Foam::trajectoryCollisionDetail::buildHalo
 
     appendCopies(received, bodies, h);
     h.copies = label(bodies.size()) - nMine;
-    h.sentTo = needs;      // an own body's index is its packed index
+    h.sentTo = needs;      // own bodies keep their indices
 }
 
 

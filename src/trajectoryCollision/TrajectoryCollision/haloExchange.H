@@ -8,13 +8,13 @@ Description
     parcels that can reach them within the step, then checks that every
     copy followed its owner's history (hardSphere/haloCheck.hpp).
 
-    Who needs a parcel: every processor whose parcels (or their periodic
-    images) it comes within H of, along every axis. The processors' boxes
-    are gathered (six scalars a processor); each sends the positions of
-    its parcels within H of a neighbour's box to that neighbour, which
-    sends back, as copies, its parcels within H of one of them. Only
-    positions, parcels and histories travel, and only to the processors
-    that need them.
+    Who needs a parcel: every processor one of whose parcels (or their
+    periodic images) is within H of it (centre to centre). The processors'
+    boxes are gathered (six scalars a processor); each sends the
+    positions of its parcels within H of a neighbour's box (along every
+    axis) to that neighbour, which sends back, as copies, its parcels
+    within H of one of them. Only positions, parcels and histories travel,
+    and only to the processors that need them.
 
     The halo width: H = 2 r + 2 f s, with r the largest radius, s the
     longest path of the step's start (|U| dt + |a| dt^2/2, over all
@@ -44,11 +44,10 @@ namespace trajectoryCollisionDetail
 {
 
 //- The bodies of a decomposed step: this processor's own parcels and the
-//  copies of others' (own first, in their packed order)
+//  copies of others' (own first, in the cloud's order)
 struct haloStep
 {
     std::vector<char> own;              //!< of the step's bodies
-    std::vector<label> packedIndex;    //!< own: index in the packed parcels
 
     //- Own bodies sent as copies to each processor, in the order sent
     List<labelList> sentTo;
@@ -62,12 +61,11 @@ struct haloStep
     label bytesSent = 0;
 };
 
-//- Build the step's bodies (own, then copies) from this processor's
-//  packed parcels (the periodic translations of the case given),
-//  exchanging the copies
+//- Build the step's bodies: this processor's own (on entry, all of
+//  bodies), then the copies (the periodic translations of the case
+//  given), exchanging the copies
 void buildHalo
 (
-    const packedRecords& mine,
     const std::vector<hardSphere::Vector>& periodic,
     const scalar dt,
     std::vector<hardSphere::Body>& bodies,

@@ -92,6 +92,24 @@ Foam::trajectoryCollisionDetail::packedParcel::body() const
 }
 
 
+Foam::trajectoryCollisionDetail::packedParcel
+Foam::trajectoryCollisionDetail::packedParcel::of(const hardSphere::Body& b)
+{
+    packedParcel r;
+    r.position = toFoam(b.position);
+    r.velocity = toFoam(b.velocity);
+    r.angularVelocity = toFoam(b.angularVelocity);
+    r.radius = b.radius;
+    r.mass = b.mass;
+    r.origProc = label(b.id.origin);
+    r.origId = label(b.id.index);
+    r.wallRadius = b.wallRadius;
+    r.nParticle = b.particles;
+    r.acceleration = toFoam(b.acceleration);
+    return r;
+}
+
+
 namespace
 {
     //- Field all[me] to every other processor, theirs into all
@@ -147,13 +165,22 @@ void Foam::trajectoryCollisionDetail::allGather(List<packedRecords>& all)
 
 Foam::label Foam::trajectoryCollisionDetail::gatherBodies
 (
-    packedRecords& mine,
-    std::vector<hardSphere::Body>& bodies
+    std::vector<hardSphere::Body>& bodies,
+    const label nMine
 )
 {
+    bodies.resize(nMine);
+    if (!Pstream::parRun())
+    {
+        return 0;
+    }
     List<packedRecords> allPacked(Pstream::nProcs());
-    allPacked[Pstream::myProcNo()].scalars.transfer(mine.scalars);
-    allPacked[Pstream::myProcNo()].labels.transfer(mine.labels);
+    packedRecords& mine = allPacked[Pstream::myProcNo()];
+    setSize<packedParcel>(mine, nMine);
+    for (label i = 0; i < nMine; ++i)
+    {
+        pack(packedParcel::of(bodies[i]), mine, i);
+    }
     allGather(allPacked);
 
     bodies.clear();

@@ -72,6 +72,9 @@ struct packedParcel
 
     //- The core's body (identity: origProc and origId, whole)
     hardSphere::Body body() const;
+
+    //- The record of the core's body
+    static packedParcel of(const hardSphere::Body& b);
 };
 
 
@@ -253,13 +256,13 @@ struct packedEvent
     //  myProcNo()] is sent to each of the others, theirs received in place
     void allGather(List<packedRecords>& all);
 
-    //- The parcels of all processors (mine: this processor's packed
-    //  parcels, consumed) as the core's bodies, in processor order;
-    //  returns the index of this processor's first body
+    //- The bodies of all processors (on entry, this processor's are the
+    //  first nMine of bodies), in processor order; returns the index of
+    //  this processor's first body
     label gatherBodies
     (
-        packedRecords& mine,
-        std::vector<hardSphere::Body>& bodies
+        std::vector<hardSphere::Body>& bodies,
+        const label nMine
     );
 
     //- The exchange of the first predictions between the processors (each
