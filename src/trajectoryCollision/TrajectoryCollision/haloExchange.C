@@ -233,9 +233,9 @@ List<labelList> whoNeeds
 }
 
 
-//- The halo's bodies: after the own (unpacked in their packed order: the
-//  cloud's, by cell), the copies received from each processor, each record
-//  unpacked once. (The core orders by identity where order matters.)
+//- The halo's bodies: after the own (in the cloud's order, by cell), the
+//  copies received from each processor, each record unpacked once. (The
+//  core orders by identity where order matters.)
 void appendCopies
 (
     const List<packedRecords>& received,
@@ -260,7 +260,7 @@ void appendCopies
         h.receivedFrom[proci].setSize(nCopies);
         for (label k = 0; k < nCopies; ++k, ++i)
         {
-            bodies[i] = unpack<packedParcel>(received[proci], k).body();
+            bodies[i] = unpack<packedParcel>(received[proci], k).body;
             h.receivedFrom[proci][k] = i;
         }
     }
@@ -291,7 +291,7 @@ void Foam::trajectoryCollisionDetail::buildHalo
         setSize<packedParcel>(toProc[proci], needs[proci].size());
         forAll(needs[proci], k)
         {
-            pack(packedParcel::of(bodies[needs[proci][k]]), toProc[proci], k);
+            pack(packedParcel{bodies[needs[proci][k]]}, toProc[proci], k);
         }
     }
     const List<packedRecords> received = exchangeRecords(toProc, h.bytesSent);

@@ -75,41 +75,6 @@ Foam::trajectoryCollisionDetail::exchangeTime::~exchangeTime()
 }
 
 
-::hardSphere::Body
-Foam::trajectoryCollisionDetail::packedParcel::body() const
-{
-    hardSphere::Body b;
-    b.position = toEigen(position);
-    b.velocity = toEigen(velocity);
-    b.angularVelocity = toEigen(angularVelocity);
-    b.radius = radius;
-    b.mass = mass;
-    b.id = {std::int64_t(origProc), std::int64_t(origId)};
-    b.wallRadius = wallRadius;
-    b.particles = nParticle;
-    b.acceleration = toEigen(acceleration);
-    return b;
-}
-
-
-Foam::trajectoryCollisionDetail::packedParcel
-Foam::trajectoryCollisionDetail::packedParcel::of(const hardSphere::Body& b)
-{
-    packedParcel r;
-    r.position = toFoam(b.position);
-    r.velocity = toFoam(b.velocity);
-    r.angularVelocity = toFoam(b.angularVelocity);
-    r.radius = b.radius;
-    r.mass = b.mass;
-    r.origProc = label(b.id.origin);
-    r.origId = label(b.id.index);
-    r.wallRadius = b.wallRadius;
-    r.nParticle = b.particles;
-    r.acceleration = toFoam(b.acceleration);
-    return r;
-}
-
-
 namespace
 {
     //- Field all[me] to every other processor, theirs into all
@@ -179,7 +144,7 @@ Foam::label Foam::trajectoryCollisionDetail::gatherBodies
     setSize<packedParcel>(mine, nMine);
     for (label i = 0; i < nMine; ++i)
     {
-        pack(packedParcel::of(bodies[i]), mine, i);
+        pack(packedParcel{bodies[i]}, mine, i);
     }
     allGather(allPacked);
 
@@ -202,7 +167,7 @@ Foam::label Foam::trajectoryCollisionDetail::gatherBodies
         const packedRecords& q = allPacked[proci];
         for (label i = 0; i < nRecords<packedParcel>(q); ++i)
         {
-            bodies.push_back(unpack<packedParcel>(q, i).body());
+            bodies.push_back(unpack<packedParcel>(q, i).body);
         }
     }
     return myStart;

@@ -38,43 +38,28 @@ namespace Foam
 namespace trajectoryCollisionDetail
 {
 
-//- A parcel as the physics core needs it, at the start of the step
+//- A parcel as the physics core needs it, at the start of the step (the
+//  core's body), as it travels
 struct packedParcel
 {
-    vector position;
-    vector velocity;            //!< U
-    vector angularVelocity;     //!< zero with rotation off
-    scalar radius;              //!< against the other parcels
-    scalar mass;                //!< of the whole parcel
-    label origProc;
-    label origId;
-    scalar wallRadius;          //!< its particles' radius (at walls)
-    scalar nParticle;
-    vector acceleration;        //!< gravity with buoyancy, or zero
+    hardSphere::Body body;
 
-    //- The fields, in their packed order
-    //  (origProc and origId are the first two labels: haloExchange reads
-    //  them in place)
+    //- The fields, in their packed order (the identity, origProc and
+    //  origId, as labels)
     template<class Record, class Visitor>
     static void visit(Record& r, Visitor& v)
     {
-        v(r.position);
-        v(r.velocity);
-        v(r.angularVelocity);
-        v(r.radius);
-        v(r.mass);
-        v(r.origProc);
-        v(r.origId);
-        v(r.wallRadius);
-        v(r.nParticle);
-        v(r.acceleration);
+        v(r.body.position);
+        v(r.body.velocity);
+        v(r.body.angularVelocity);
+        v(r.body.radius);
+        v(r.body.mass);
+        v(r.body.id.origin);
+        v(r.body.id.index);
+        v(r.body.wallRadius);
+        v(r.body.particles);
+        v(r.body.acceleration);
     }
-
-    //- The core's body (identity: origProc and origId, whole)
-    hardSphere::Body body() const;
-
-    //- The record of the core's body
-    static packedParcel of(const hardSphere::Body& b);
 };
 
 
