@@ -113,9 +113,9 @@ class ContactPrediction
         const double size = a.acceleration.norm();
         std::optional<WallTouch> best;
         int bestFace = -1;
-        // At the start of the step, also: did the previous step end with
+        // In the first predictions, also: did the previous step end with
         // the body inside a wall (among the faces its path meets)?
-        const bool checkInside = startOverlaps_ && now == 0 && scene_.counts(i);
+        const bool checkInside = startOverlaps_ && scene_.counts(i);
         bool inside = false;
         scene_.queryFaces(scene_.sweptBox(i), [&](int f)
         {
@@ -155,9 +155,9 @@ class ContactPrediction
         }
     }
 
-    //- Where the bodies predicted at the start of the step that are inside
-    //  a wall (by more than 1e-6 of their radius) are counted (null: not
-    //  counted)
+    //- Where the bodies predicted that are inside a wall (by more than
+    //  1e-6 of their radius) are counted: set for the first predictions
+    //  only (null: not counted)
     long* startOverlaps_ = nullptr;
 
 public:
@@ -180,8 +180,10 @@ public:
         walls(i, now);
     }
 
-    //- Count the bodies predicted at time 0 that start inside a wall (the
-    //  end-of-step check of the previous step) in *counter (null: stop)
+    //- Count the bodies predicted from now on that are inside a wall in
+    //  *counter (null: stop); the resolver sets it for the first
+    //  predictions, at the step's start (the previous step's end-of-step
+    //  check)
     void countStartOverlaps(long* counter) { startOverlaps_ = counter; }
 };
 

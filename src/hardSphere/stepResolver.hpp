@@ -65,7 +65,7 @@ public:
     //  rank, each with all the bodies) may share the start of the step:
     //  this one predicts the first contacts of the bodies of ranks [first,
     //  last) only (StepScene::rank: in the order of their identities), and
-    //  counts the overlaps with walls of bodies [first, last), and
+    //  counts those bodies' overlaps with walls, and
     //  exchange() must replace its events by those of all the bodies, in
     //  the order of the ranks (the shares' events concatenated in the order
     //  of their ranges), and

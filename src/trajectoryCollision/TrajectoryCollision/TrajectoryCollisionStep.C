@@ -186,7 +186,6 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
     using namespace trajectoryCollisionDetail;
 
     haloStep h;
-    bodies_.resize(nMine);
     buildHalo(settings_.periodicShifts, dt, bodies_, h);
 
     // The resting impulses carried to the next step, as they were, for a

@@ -141,14 +141,14 @@ List<labelList> whoNeeds
     const label nMine = mine.size();
     const label me = Pstream::myProcNo();
     std::vector<hardSphere::Vector> x(nMine);
-    hardSphere::Vector lo = hardSphere::Vector::Constant(GREAT);
-    hardSphere::Vector hi = -lo;
+    hardSphere::Box myBox;
     for (label i = 0; i < nMine; ++i)
     {
         x[i] = mine[i].position;
-        lo = lo.cwiseMin(x[i]);
-        hi = hi.cwiseMax(x[i]);
+        myBox.include(x[i]);
     }
+    const hardSphere::Vector& lo = myBox.lower;
+    const hardSphere::Vector& hi = myBox.upper;
     List<scalarField> boxes(Pstream::nProcs());
     boxes[me] = scalarField({lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z()});
     {
@@ -166,12 +166,17 @@ List<labelList> whoNeeds
     List<std::vector<hardSphere::Vector>> shiftsTo(Pstream::nProcs());
     forAll(boxes, q)
     {
-        if (q == me || nMine == 0 || boxes[q][0] > boxes[q][3]) continue;
+        if (q == me) continue;
+        hardSphere::Box near;           // (empty boxes meet none)
+        near.lower = lower(q);
+        near.upper = upper(q);
+        near.grow(H);
         for (const hardSphere::Vector& s : images)
         {
-            const hardSphere::Vector lq = lower(q) - hardSphere::Vector::Constant(H);
-            const hardSphere::Vector uq = upper(q) + hardSphere::Vector::Constant(H);
-            if (((lo + s).array() <= uq.array()).all() && ((hi + s).array() >= lq.array()).all())
+            hardSphere::Box shifted = myBox;
+            shifted.lower += s;
+            shifted.upper += s;
+            if (shifted.meets(near))
             {
                 shiftsTo[q].push_back(s);
             }
