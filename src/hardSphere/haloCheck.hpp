@@ -101,17 +101,22 @@ inline double firstDifference
 
 //- The own bodies that a wrong path may have touched (see the top of the
 //  file). Given: this resolver's history of the step (log, in the order of
-//  its events) over its bodies (ids; own[i] != 0 for its own), and for
-//  each copy its owner's history (owners: the copy's local index and its
-//  entries). Returns their count; taint[i] is the time from which body i's
-//  path is not known to be true (infinity: it is).
-//  (local: the log by body, BodyHistories::of(log, n), when the caller has
-//  it already)
+//  its events; local: the same by body, BodyHistories::of(log, n)) over
+//  its n bodies (idOf(i): body i's identity; byIdentity: the bodies'
+//  indices in the order of their identities, as StepScene::byRank;
+//  own[i] != 0 for its own), and for each copy its owner's history
+//  (owners: the copy's local index and its entries). Returns their count;
+//  taint[i] is the time from which body i's path is not known to be true
+//  (infinity: it is). The work is one pass over the bodies' flags and,
+//  for the partners only the owners saw, a search by identity each.
+template<class IdOf>
 inline long taintedOwnBodies
 (
     const std::vector<HistoryEntry>& log,
     const BodyHistories& local,
-    const std::vector<BodyId>& ids,
+    const int n,
+    const IdOf& idOf,
+    const std::vector<int>& byIdentity,
     const std::vector<char>& own,
     const std::vector<std::pair<int, std::vector<HistoryEntry>>>& owners,
     double dt,
@@ -119,13 +124,11 @@ inline long taintedOwnBodies
 )
 {
     constexpr double never = std::numeric_limits<double>::infinity();
-    const int n = ids.size();
     taint.assign(n, never);
 
     // Copies: from their first difference with their owners; own bodies:
     // from the owners' events with them that this resolver did not see
-    // (those partners found among the bodies in one pass at the end)
-    std::vector<std::pair<BodyId, double>> seen;    // partner, event time
+    // (each such partner found among the bodies by its identity)
     for (const auto& owned : owners)
     {
         const int g = owned.first;
@@ -139,25 +142,14 @@ inline long taintedOwnBodies
         for (const HistoryEntry& e : truth)
         {
             if (e.time < t || e.wall()) continue;
-            seen.push_back({e.partner, e.time});
-        }
-    }
-    if (!seen.empty())
-    {
-        std::sort(seen.begin(), seen.end(), [](const auto& a, const auto& b)
-        {
-            return a.first < b.first;
-        });
-        for (int i = 0; i < n; ++i)
-        {
-            auto it = std::lower_bound
+            auto k = std::lower_bound
             (
-                seen.begin(), seen.end(), ids[i],
-                [](const std::pair<BodyId, double>& a, const BodyId& id) { return a.first < id; }
+                byIdentity.begin(), byIdentity.end(), e.partner,
+                [&](int i, const BodyId& id) { return idOf(i) < id; }
             );
-            for (; it != seen.end() && it->first == ids[i]; ++it)
+            for (; k != byIdentity.end() && idOf(*k) == e.partner; ++k)
             {
-                taint[i] = std::min(taint[i], it->second);
+                taint[*k] = std::min(taint[*k], e.time);
             }
         }
     }
@@ -179,6 +171,7 @@ inline long taintedOwnBodies
     return count;
 }
 
+//- The same, given the bodies' identities only
 inline long taintedOwnBodies
 (
     const std::vector<HistoryEntry>& log,
@@ -189,9 +182,18 @@ inline long taintedOwnBodies
     std::vector<double>& taint
 )
 {
+    const int n = ids.size();
+    std::vector<int> byIdentity(n);
+    for (int i = 0; i < n; ++i) byIdentity[i] = i;
+    std::stable_sort
+    (
+        byIdentity.begin(), byIdentity.end(),
+        [&](int a, int b) { return ids[a] < ids[b]; }
+    );
     return taintedOwnBodies
     (
-        log, BodyHistories::of(log, int(ids.size())), ids, own, owners, dt, taint
+        log, BodyHistories::of(log, n), n, [&](int i) { return ids[i]; },
+        byIdentity, own, owners, dt, taint
     );
 }
 

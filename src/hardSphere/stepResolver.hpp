@@ -284,6 +284,10 @@ public:
     //  outcome may then have missed a face: resolve it again with more.
     bool leftWallRegion() const { return scene_.wallRegionLeft; }
 
+    //- The last step's bodies' indices in the order of their identities
+    //  (StepScene::byRank)
+    const std::vector<int>& bodiesByIdentity() const { return scene_.byRank; }
+
     //- The resting impulses carried to the next step (warm start): read
     //  out to be written, put back at a restart
     WarmStartCache& carried() { return resting_.carried(); }

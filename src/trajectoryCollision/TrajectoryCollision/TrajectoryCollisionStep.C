@@ -197,7 +197,8 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
     resolver_.observe(nullptr, nullptr);
 
     label tainted = 0;
-    bool holds = haloHolds(h, bodies_, log, dt, tainted);
+    bool holds =
+        haloHolds(h, bodies_, resolver_.bodiesByIdentity(), log, dt, tainted);
 
     // Resting contacts are solved together, network by network across
     // processors only by the replicated step

@@ -12,7 +12,6 @@
 #include "UOPstream.H"
 
 #include <numeric>
-#include <unordered_map>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -44,8 +43,9 @@ struct packedHistory
 static const scalar haloMargin = 1.5;
 
 //- Halo width and the travel the check allows, from the largest radius
-//  and path of the step over all processors
-void haloWidth
+//  and path of the step over all processors, and the box of this
+//  processor's parcels (one pass over them)
+hardSphere::Box haloWidth
 (
     const std::vector<hardSphere::Body>& mine,
     const scalar dt,
@@ -53,10 +53,12 @@ void haloWidth
 )
 {
     scalar r = 0, s = 0;
+    hardSphere::Box box;
     for (const hardSphere::Body& b : mine)
     {
         r = max(r, max(b.radius, b.wallRadius));
         s = max(s, b.velocity.norm()*dt + 0.5*b.acceleration.norm()*sqr(dt));
+        box.include(b.position);
     }
     {
         exchangeTime timing;
@@ -65,48 +67,76 @@ void haloWidth
     }
     h.halo = 2*r + 2*haloMargin*s;
     h.reach = haloMargin*s;
+    return box;
 }
 
-//- Points in cells of size h (a hash grid): does one lie within H of x
-//  (H <= h)?
+//- Points in cells of size at least H (a dense grid over their box, the
+//  points sorted by cell): does one lie within H of x?
 class pointGrid
 {
-    scalar h_;
-    std::unordered_map<std::int64_t, std::vector<hardSphere::Vector>> cells_;
+    hardSphere::Vector lower_;
+    scalar h_ = 1;
+    Eigen::Array3i dims_ = Eigen::Array3i::Zero();
+    std::vector<int> start_;                    //!< of each cell's points
+    std::vector<hardSphere::Vector> points_;    //!< by cell
 
-    static constexpr std::int64_t bias = std::int64_t(1) << 20;
-
-    std::int64_t index(const scalar a) const
+    int cellIndex(const Eigen::Array3i& c) const
     {
-        const scalar q = std::floor(a/h_);
-        return std::int64_t(max(scalar(1 - bias), min(scalar(bias - 1), q)));
+        return (c(2)*dims_(1) + c(1))*dims_(0) + c(0);
     }
 
-    static std::int64_t key(std::int64_t i, std::int64_t j, std::int64_t k)
+    Eigen::Array3i cellOf(const hardSphere::Vector& x) const
     {
-        return ((i + bias) << 42) | ((j + bias) << 21) | (k + bias);
+        const Eigen::Array3d q = ((x - lower_).array()/h_).floor();
+        return q.max(0.0).min((dims_ - 1).cast<double>()).cast<int>();
     }
 
 public:
-    explicit pointGrid(const scalar h) : h_(h) {}
-
-    void insert(const hardSphere::Vector& x)
+    pointGrid(const std::vector<hardSphere::Vector>& points, const scalar H)
     {
-        cells_[key(index(x.x()), index(x.y()), index(x.z()))].push_back(x);
+        const int n = points.size();
+        if (n == 0) return;
+        hardSphere::Box box;
+        for (const hardSphere::Vector& p : points) box.include(p);
+        lower_ = box.lower;
+        // Cells of H, coarser where their count would exceed the points'
+        h_ = H > 0 ? H : 1;
+        for (;;)
+        {
+            const Eigen::Array3d d = ((box.upper - box.lower).array()/h_).floor() + 1;
+            if (d.prod() <= 4.0*n + 64)
+            {
+                dims_ = d.cast<int>();
+                break;
+            }
+            h_ *= 2;
+        }
+        std::vector<int> cell(n);
+        start_.assign(dims_.prod() + 1, 0);
+        for (int k = 0; k < n; ++k)
+        {
+            cell[k] = cellIndex(cellOf(points[k]));
+            ++start_[cell[k] + 1];
+        }
+        for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+        points_.resize(n);
+        std::vector<int> next(start_.begin(), start_.end() - 1);
+        for (int k = 0; k < n; ++k) points_[next[cell[k]]++] = points[k];
     }
 
     bool near(const hardSphere::Vector& x, const scalar H) const
     {
-        const std::int64_t i = index(x.x()), j = index(x.y()), k = index(x.z());
-        for (std::int64_t a = i - 1; a <= i + 1; ++a)
-            for (std::int64_t b = j - 1; b <= j + 1; ++b)
-                for (std::int64_t c = k - 1; c <= k + 1; ++c)
+        if (points_.empty()) return false;
+        const hardSphere::Vector e = hardSphere::Vector::Constant(H);
+        const Eigen::Array3i lo = cellOf(x - e), hi = cellOf(x + e);
+        for (int k = lo(2); k <= hi(2); ++k)
+            for (int j = lo(1); j <= hi(1); ++j)
+                for (int i = lo(0); i <= hi(0); ++i)
                 {
-                    const auto it = cells_.find(key(a, b, c));
-                    if (it == cells_.end()) continue;
-                    for (const hardSphere::Vector& y : it->second)
+                    const int c = cellIndex(Eigen::Array3i(i, j, k));
+                    for (int m = start_[c]; m < start_[c + 1]; ++m)
                     {
-                        if ((x - y).squaredNorm() <= H*H) return true;
+                        if ((x - points_[m]).squaredNorm() <= H*H) return true;
                     }
                 }
         return false;
@@ -133,6 +163,7 @@ bool nearBox
 List<labelList> whoNeeds
 (
     const std::vector<hardSphere::Body>& mine,
+    const hardSphere::Box& myBox,
     const std::vector<hardSphere::Vector>& periodic,
     const scalar H,
     label& bytes
@@ -140,13 +171,6 @@ List<labelList> whoNeeds
 {
     const label nMine = mine.size();
     const label me = Pstream::myProcNo();
-    std::vector<hardSphere::Vector> x(nMine);
-    hardSphere::Box myBox;
-    for (label i = 0; i < nMine; ++i)
-    {
-        x[i] = mine[i].position;
-        myBox.include(x[i]);
-    }
     const hardSphere::Vector& lo = myBox.lower;
     const hardSphere::Vector& hi = myBox.upper;
     List<scalarField> boxes(Pstream::nProcs());
@@ -159,11 +183,11 @@ List<labelList> whoNeeds
     auto lower = [&](label q) { return hardSphere::Vector(boxes[q][0], boxes[q][1], boxes[q][2]); };
     auto upper = [&](label q) { return hardSphere::Vector(boxes[q][3], boxes[q][4], boxes[q][5]); };
 
-    // My parcels (by any image) within H of each neighbour's box, to it.
     // Neighbours: the processors whose box is within H of an image of
     // mine (a processor's work grows with its neighbours, not with all)
     const std::vector<hardSphere::Vector> images = hardSphere::periodicImages(periodic);
     List<std::vector<hardSphere::Vector>> shiftsTo(Pstream::nProcs());
+    DynamicList<label> neighbours;
     forAll(boxes, q)
     {
         if (q == me) continue;
@@ -181,51 +205,61 @@ List<labelList> whoNeeds
                 shiftsTo[q].push_back(s);
             }
         }
+        if (!shiftsTo[q].empty()) neighbours.append(q);
     }
-    List<packedRecords> toProc(Pstream::nProcs());
-    forAll(boxes, q)
+
+    // My parcels (by any image) within H of each neighbour's box, in one
+    // pass: their positions to it
+    List<DynamicList<label>> nearTo(Pstream::nProcs());
+    for (label i = 0; i < nMine; ++i)
     {
-        const std::vector<hardSphere::Vector>& shifts = shiftsTo[q];
-        if (shifts.empty()) continue;
-        DynamicList<scalar> near;
-        for (const hardSphere::Vector& p : x)
+        const hardSphere::Vector& p = mine[i].position;
+        for (const label q : neighbours)
         {
-            for (const hardSphere::Vector& s : shifts)
+            for (const hardSphere::Vector& s : shiftsTo[q])
             {
                 if (nearBox(p + s, lower(q), upper(q), H))
                 {
-                    near.append(p.x()); near.append(p.y()); near.append(p.z());
+                    nearTo[q].append(i);
                     break;
                 }
             }
         }
-        toProc[q].scalars.transfer(near);
-        if (toProc[q].scalars.size()) toProc[q].labels.setSize(1, 0);
+    }
+    List<packedRecords> toProc(Pstream::nProcs());
+    for (const label q : neighbours)
+    {
+        scalarField& near = toProc[q].scalars;
+        near.setSize(3*nearTo[q].size());
+        forAll(nearTo[q], k)
+        {
+            const hardSphere::Vector& p = mine[nearTo[q][k]].position;
+            near[3*k] = p.x(); near[3*k + 1] = p.y(); near[3*k + 2] = p.z();
+        }
+        if (near.size()) toProc[q].labels.setSize(1, 0);
     }
     const List<packedRecords> theirs = exchangeRecords(toProc, bytes);
 
-    // Mine that one of theirs is within H of: to them
+    // Mine (of those near its box) that one of theirs is within H of: to
+    // them
     List<labelList> result(Pstream::nProcs());
-    forAll(theirs, q)
+    for (const label q : neighbours)
     {
         const scalarField& y = theirs[q].scalars;
-        const std::vector<hardSphere::Vector>& shifts = shiftsTo[q];
-        if (y.empty() || shifts.empty()) continue;
-        pointGrid grid(H);
-        for (label k = 0; k + 2 < y.size(); k += 3)
+        if (y.empty()) continue;
+        std::vector<hardSphere::Vector> points(y.size()/3);
+        for (std::size_t k = 0; k < points.size(); ++k)
         {
-            grid.insert(hardSphere::Vector(y[k], y[k + 1], y[k + 2]));
+            points[k] = hardSphere::Vector(y[3*k], y[3*k + 1], y[3*k + 2]);
         }
+        const pointGrid grid(points, H);
         DynamicList<label> send;
-        for (label i = 0; i < nMine; ++i)
+        for (const label i : nearTo[q])
         {
-            for (const hardSphere::Vector& s : shifts)
+            for (const hardSphere::Vector& s : shiftsTo[q])
             {
-                if
-                (
-                    nearBox(x[i] + s, lower(q), upper(q), H)
-                 && grid.near(x[i] + s, H)
-                )
+                const hardSphere::Vector x = mine[i].position + s;
+                if (nearBox(x, lower(q), upper(q), H) && grid.near(x, H))
                 {
                     send.append(i);
                     break;
@@ -286,9 +320,10 @@ void Foam::trajectoryCollisionDetail::buildHalo
 )
 {
     const label nMine = bodies.size();
-    haloWidth(bodies, dt, h);
+    const hardSphere::Box myBox = haloWidth(bodies, dt, h);
     label positionBytes = 0;
-    const List<labelList> needs = whoNeeds(bodies, periodic, h.halo, positionBytes);
+    const List<labelList> needs =
+        whoNeeds(bodies, myBox, periodic, h.halo, positionBytes);
 
     List<packedRecords> toProc(Pstream::nProcs());
     forAll(needs, proci)
@@ -312,6 +347,7 @@ bool Foam::trajectoryCollisionDetail::haloHolds
 (
     haloStep& h,
     const std::vector<hardSphere::Body>& bodies,
+    const std::vector<int>& byIdentity,
     const std::vector<hardSphere::HistoryEntry>& log,
     const scalar dt,
     label& tainted
@@ -371,16 +407,19 @@ bool Foam::trajectoryCollisionDetail::haloHolds
         }
     }
 
-    std::vector<hardSphere::BodyId> ids(n);
-    for (int i = 0; i < n; ++i) ids[i] = bodies[i].id;
     std::vector<double> taint;
-    tainted = hardSphere::taintedOwnBodies(log, local, ids, h.own, owners, dt, taint);
+    tainted = hardSphere::taintedOwnBodies
+    (
+        log, local, n, [&](int i) { return bodies[i].id; }, byIdentity,
+        h.own, owners, dt, taint
+    );
 
-    // The farthest an own parcel went: within the halo's allowance?
+    // The farthest an own parcel went: within the halo's allowance? (One
+    // without events went its start's path, within it by the halo's width.)
     scalar travel = 0;
     for (int i = 0; i < n; ++i)
     {
-        if (!h.own[i]) continue;
+        if (!h.own[i] || local.size(i) == 0) continue;
         scalar speed = bodies[i].velocity.norm();
         for (int e = 0; e < local.size(i); ++e)
         {

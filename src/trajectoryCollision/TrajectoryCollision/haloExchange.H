@@ -72,15 +72,17 @@ void buildHalo
     haloStep& h
 );
 
-//- After the step of bodies (the halo's, resolved): is the decomposed step
-//  the whole scene's step? Sends
-//  the histories of the copies to where they were copied, checks the
-//  copies received, and the speeds reached (reach). True on all
-//  processors, or false on all. tainted: own parcels found tainted here.
+//- After the step of bodies (the halo's, resolved; byIdentity: their
+//  indices in the order of their identities): is the decomposed step the
+//  whole scene's step? Sends the histories of the copies to where they
+//  were copied, checks the copies received, and the speeds reached
+//  (reach). True on all processors, or false on all. tainted: own parcels
+//  found tainted here.
 bool haloHolds
 (
     haloStep& h,
     const std::vector<hardSphere::Body>& bodies,
+    const std::vector<int>& byIdentity,
     const std::vector<hardSphere::HistoryEntry>& log,
     const scalar dt,
     label& tainted
