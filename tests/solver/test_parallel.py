@@ -81,6 +81,35 @@ class ParallelSerial(unittest.TestCase):
         self.assertGreater(serial[dt][10].U[0], 0.5)
         self.assertLess(serial[dt][0].U[0], 0)
 
+    def test_pushAcrossTheBoundaryBeyondTheHalo(self):
+        """A fast sphere A hits a resting B next to the slab boundary x =
+        0.05; B, sped up from rest, crosses the boundary and hits the
+        resting C on the next rank, all in the first step (at 0.2 dt and
+        0.73 dt). No pair is within reach of the other as the halo counts
+        it at the step's start (radii plus 1.5 times their start paths: B
+        and C rest, 3 R apart; A and C 5.4 R apart, reach 5 R), so neither
+        rank holds a copy of the other's spheres; only the check of the
+        sped-up spheres (B went beyond its allowance) finds the pair: the
+        step is resolved replicated, and gives the serial answer."""
+        dt = 1e-4
+        V = 2 * R / dt                  # A's path in the step: 2 R
+        xB = 0.05 - 0.3 * R
+        parcels = [Parcel((xB - 2.4 * R, 0.05, 0.05), (V, 0, 0), d=2 * R),
+                   Parcel((xB, 0.05, 0.05), (0, 0, 0), d=2 * R),
+                   Parcel((xB + 3 * R, 0.05, 0.05), (0, 0, 0), d=2 * R)]
+        serial = BoxCase(os.path.join(WORK, "Parallel_push1"), deltaT=dt, endTime=2 * dt,
+                         cells=(20, 20, 20), coeffs=self.coeffs).run(parcels)
+        # the chain happened: C moves, B almost stopped behind it
+        self.assertGreater(serial[dt][2].U[0], 0.5 * V)
+        for n in (2, 4):
+            case = BoxCase(os.path.join(WORK, "Parallel_push%d" % n), deltaT=dt, endTime=2 * dt,
+                           cells=(20, 20, 20), coeffs=self.coeffs)
+            par = case.run(parcels, nProcs=n)
+            for t in sorted(serial):
+                self.compare(serial[t], par[t], 1e-10)
+            first = re.search(r"trajectory: .*", case.log).group(0)
+            self.assertIn("replicated 1, copies 0,", first)
+
     def test_erosionAcrossBoundaries(self):
         """Floor impacts right at the slab boundaries, each on a face of the
         rank next to the parcel's (the centre crosses the boundary in the

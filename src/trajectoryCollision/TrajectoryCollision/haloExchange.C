@@ -39,11 +39,24 @@ struct packedHistory
 };
 
 //- The halo's allowance for parcels that speed up in the step: a parcel
-//  may travel this many times the longest path of the step's start
+//  may travel this many times its path of the step's start
 static const scalar haloMargin = 1.5;
 
-//- Halo width and the travel the check allows, from the largest radius
-//  and path of the step over all processors, and the box of this
+//- A body's path in the step at the speed and acceleration of its start
+inline scalar startPath(const hardSphere::Body& b, const scalar dt)
+{
+    return b.velocity.norm()*dt + 0.5*b.acceleration.norm()*sqr(dt);
+}
+
+//- How far from its start a body can touch another within the step, as
+//  the halo allows: its radius and the margin times its start path
+inline scalar pairReach(const hardSphere::Body& b, const scalar dt)
+{
+    return b.radius + haloMargin*startPath(b, dt);
+}
+
+//- The halo's width H and the travel the check allows, from the largest
+//  radius and path of the step over all processors, and the box of this
 //  processor's parcels (one pass over them)
 hardSphere::Box haloWidth
 (
@@ -57,7 +70,7 @@ hardSphere::Box haloWidth
     for (const hardSphere::Body& b : mine)
     {
         r = max(r, max(b.radius, b.wallRadius));
-        s = max(s, b.velocity.norm()*dt + 0.5*b.acceleration.norm()*sqr(dt));
+        s = max(s, startPath(b, dt));
         box.include(b.position);
     }
     {
@@ -70,15 +83,19 @@ hardSphere::Box haloWidth
     return box;
 }
 
-//- Points in cells of size at least H (a dense grid over their box, the
-//  points sorted by cell): does one lie within H of x?
+//- Points, each with its reach, in cells of size at least the largest sum
+//  of two reaches H (a dense grid over their box, the points sorted by
+//  cell): is one within reach of a point x of reach R (|x - y| <= R + its
+//  reach)?
 class pointGrid
 {
     hardSphere::Vector lower_;
     scalar h_ = 1;
+    scalar maxReach_ = 0;
     Eigen::Array3i dims_ = Eigen::Array3i::Zero();
     std::vector<int> start_;                    //!< of each cell's points
     std::vector<hardSphere::Vector> points_;    //!< by cell
+    std::vector<scalar> reach_;
 
     int cellIndex(const Eigen::Array3i& c) const
     {
@@ -92,12 +109,19 @@ class pointGrid
     }
 
 public:
-    pointGrid(const std::vector<hardSphere::Vector>& points, const scalar H)
+    //- From records of four scalars: the point, then its reach
+    pointGrid(const UList<scalar>& records, const scalar H)
     {
-        const int n = points.size();
+        const int n = records.size()/4;
         if (n == 0) return;
+        std::vector<hardSphere::Vector> x(n);
         hardSphere::Box box;
-        for (const hardSphere::Vector& p : points) box.include(p);
+        for (int k = 0; k < n; ++k)
+        {
+            x[k] = hardSphere::Vector(records[4*k], records[4*k + 1], records[4*k + 2]);
+            box.include(x[k]);
+            maxReach_ = max(maxReach_, records[4*k + 3]);
+        }
         lower_ = box.lower;
         // Cells of H, coarser where their count would exceed the points'
         h_ = H > 0 ? H : 1;
@@ -115,19 +139,25 @@ public:
         start_.assign(dims_.prod() + 1, 0);
         for (int k = 0; k < n; ++k)
         {
-            cell[k] = cellIndex(cellOf(points[k]));
+            cell[k] = cellIndex(cellOf(x[k]));
             ++start_[cell[k] + 1];
         }
         for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
         points_.resize(n);
+        reach_.resize(n);
         std::vector<int> next(start_.begin(), start_.end() - 1);
-        for (int k = 0; k < n; ++k) points_[next[cell[k]]++] = points[k];
+        for (int k = 0; k < n; ++k)
+        {
+            const int at = next[cell[k]]++;
+            points_[at] = x[k];
+            reach_[at] = records[4*k + 3];
+        }
     }
 
-    bool near(const hardSphere::Vector& x, const scalar H) const
+    bool near(const hardSphere::Vector& x, const scalar R) const
     {
         if (points_.empty()) return false;
-        const hardSphere::Vector e = hardSphere::Vector::Constant(H);
+        const hardSphere::Vector e = hardSphere::Vector::Constant(R + maxReach_);
         const Eigen::Array3i lo = cellOf(x - e), hi = cellOf(x + e);
         for (int k = lo(2); k <= hi(2); ++k)
             for (int j = lo(1); j <= hi(1); ++j)
@@ -136,43 +166,50 @@ public:
                     const int c = cellIndex(Eigen::Array3i(i, j, k));
                     for (int m = start_[c]; m < start_[c + 1]; ++m)
                     {
-                        if ((x - points_[m]).squaredNorm() <= H*H) return true;
+                        if ((x - points_[m]).norm() <= R + reach_[m]) return true;
                     }
                 }
         return false;
     }
 };
 
-//- Is x within H of the box [lo, hi] along every axis?
-bool nearBox
+//- Append a point and its reach to records of four scalars
+inline void appendPoint
 (
+    DynamicList<scalar>& records,
     const hardSphere::Vector& x,
-    const hardSphere::Vector& lo,
-    const hardSphere::Vector& hi,
-    const scalar H
+    const scalar reach
 )
 {
-    return (x.array() >= lo.array() - H).all() && (x.array() <= hi.array() + H).all();
+    records.append(x.x());
+    records.append(x.y());
+    records.append(x.z());
+    records.append(reach);
 }
 
-//- To each processor: the indices (into mine) of the parcels it needs: those
-//  within H of one of its parcels (centre to centre), periodic images
-//  included. Found through the processors' boxes (gathered: six scalars a
-//  processor) and the positions of the parcels near each neighbour's box
-//  (sent to that neighbour only).
-List<labelList> whoNeeds
+//- Is x within H of the box [lo, hi] along every axis?
+bool nearBox(const hardSphere::Vector& x, const hardSphere::Box& box, const scalar H)
+{
+    return (x.array() >= box.lower.array() - H).all()
+        && (x.array() <= box.upper.array() + H).all();
+}
+
+//- The processors whose box is within H of an image of mine (box), with
+//  those images' shifts, and my parcels within H of each one's box (by
+//  any of those images), found in one pass. (A processor's work grows
+//  with its neighbours, not with all.)
+void findNeighbours
 (
     const std::vector<hardSphere::Body>& mine,
-    const hardSphere::Box& myBox,
+    const hardSphere::Box& box,
     const std::vector<hardSphere::Vector>& periodic,
     const scalar H,
-    label& bytes
+    haloStep& h
 )
 {
-    const label nMine = mine.size();
     const label me = Pstream::myProcNo();
-    const hardSphere::Vector& lo = myBox.lower;
-    const hardSphere::Vector& hi = myBox.upper;
+    const hardSphere::Vector& lo = box.lower;
+    const hardSphere::Vector& hi = box.upper;
     List<scalarField> boxes(Pstream::nProcs());
     boxes[me] = scalarField({lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z()});
     {
@@ -180,45 +217,46 @@ List<labelList> whoNeeds
         Pstream::gatherList(boxes);
         Pstream::scatterList(boxes);
     }
-    auto lower = [&](label q) { return hardSphere::Vector(boxes[q][0], boxes[q][1], boxes[q][2]); };
-    auto upper = [&](label q) { return hardSphere::Vector(boxes[q][3], boxes[q][4], boxes[q][5]); };
-
-    // Neighbours: the processors whose box is within H of an image of
-    // mine (a processor's work grows with its neighbours, not with all)
-    const std::vector<hardSphere::Vector> images = hardSphere::periodicImages(periodic);
-    List<std::vector<hardSphere::Vector>> shiftsTo(Pstream::nProcs());
-    DynamicList<label> neighbours;
+    h.boxes.resize(Pstream::nProcs());
     forAll(boxes, q)
     {
+        h.boxes[q].lower = hardSphere::Vector(boxes[q][0], boxes[q][1], boxes[q][2]);
+        h.boxes[q].upper = hardSphere::Vector(boxes[q][3], boxes[q][4], boxes[q][5]);
+    }
+
+    const std::vector<hardSphere::Vector> images = hardSphere::periodicImages(periodic);
+    h.shiftsTo.setSize(Pstream::nProcs());
+    h.nearTo.setSize(Pstream::nProcs());
+    h.neighbours.clear();
+    forAll(boxes, q)
+    {
+        h.shiftsTo[q].clear();
+        h.nearTo[q].clear();
         if (q == me) continue;
-        hardSphere::Box near;           // (empty boxes meet none)
-        near.lower = lower(q);
-        near.upper = upper(q);
+        hardSphere::Box near = h.boxes[q];  // (empty boxes meet none)
         near.grow(H);
         for (const hardSphere::Vector& s : images)
         {
-            hardSphere::Box shifted = myBox;
+            hardSphere::Box shifted = box;
             shifted.lower += s;
             shifted.upper += s;
             if (shifted.meets(near))
             {
-                shiftsTo[q].push_back(s);
+                h.shiftsTo[q].push_back(s);
             }
         }
-        if (!shiftsTo[q].empty()) neighbours.append(q);
+        if (!h.shiftsTo[q].empty()) h.neighbours.append(q);
     }
 
-    // My parcels (by any image) within H of each neighbour's box, in one
-    // pass: their positions to it
     List<DynamicList<label>> nearTo(Pstream::nProcs());
-    for (label i = 0; i < nMine; ++i)
+    for (label i = 0; i < label(mine.size()); ++i)
     {
         const hardSphere::Vector& p = mine[i].position;
-        for (const label q : neighbours)
+        for (const label q : h.neighbours)
         {
-            for (const hardSphere::Vector& s : shiftsTo[q])
+            for (const hardSphere::Vector& s : h.shiftsTo[q])
             {
-                if (nearBox(p + s, lower(q), upper(q), H))
+                if (nearBox(p + s, h.boxes[q], H))
                 {
                     nearTo[q].append(i);
                     break;
@@ -226,49 +264,160 @@ List<labelList> whoNeeds
             }
         }
     }
-    List<packedRecords> toProc(Pstream::nProcs());
-    for (const label q : neighbours)
+    for (const label q : h.neighbours)
     {
-        scalarField& near = toProc[q].scalars;
-        near.setSize(3*nearTo[q].size());
-        forAll(nearTo[q], k)
+        h.nearTo[q].transfer(nearTo[q]);
+    }
+}
+
+//- The own parcel i near q's box (by one of the shifts to q), within
+//  reach R of a point of the grid?
+bool nearGrid
+(
+    const haloStep& h,
+    const hardSphere::Vector& x,
+    const label q,
+    const scalar R,
+    const pointGrid& grid
+)
+{
+    for (const hardSphere::Vector& s : h.shiftsTo[q])
+    {
+        if (nearBox(x + s, h.boxes[q], h.halo) && grid.near(x + s, R))
         {
-            const hardSphere::Vector& p = mine[nearTo[q][k]].position;
-            near[3*k] = p.x(); near[3*k + 1] = p.y(); near[3*k + 2] = p.z();
+            return true;
         }
-        if (near.size()) toProc[q].labels.setSize(1, 0);
+    }
+    return false;
+}
+
+//- To each processor: the indices (into mine) of the parcels it needs:
+//  those within reach of one of its parcels (the pair's reaches summed,
+//  pairReach, centre to centre), periodic images included. Found through
+//  the processors' boxes (gathered: six scalars a processor) and the
+//  positions and reaches of the parcels near each neighbour's box (sent
+//  to that neighbour only). The relation is symmetric: of two parcels
+//  within reach, each is copied to the other's processor.
+List<labelList> whoNeeds
+(
+    const std::vector<hardSphere::Body>& mine,
+    const hardSphere::Box& myBox,
+    const std::vector<hardSphere::Vector>& periodic,
+    const scalar dt,
+    haloStep& h,
+    label& bytes
+)
+{
+    findNeighbours(mine, myBox, periodic, h.halo, h);
+
+    List<packedRecords> toProc(Pstream::nProcs());
+    for (const label q : h.neighbours)
+    {
+        DynamicList<scalar> near(4*h.nearTo[q].size());
+        for (const label i : h.nearTo[q])
+        {
+            appendPoint(near, mine[i].position, pairReach(mine[i], dt));
+        }
+        toProc[q].scalars.transfer(near);
+        if (toProc[q].scalars.size()) toProc[q].labels.setSize(1, 0);
     }
     const List<packedRecords> theirs = exchangeRecords(toProc, bytes);
 
-    // Mine (of those near its box) that one of theirs is within H of: to
-    // them
     List<labelList> result(Pstream::nProcs());
-    for (const label q : neighbours)
+    for (const label q : h.neighbours)
     {
-        const scalarField& y = theirs[q].scalars;
-        if (y.empty()) continue;
-        std::vector<hardSphere::Vector> points(y.size()/3);
-        for (std::size_t k = 0; k < points.size(); ++k)
-        {
-            points[k] = hardSphere::Vector(y[3*k], y[3*k + 1], y[3*k + 2]);
-        }
-        const pointGrid grid(points, H);
+        if (theirs[q].scalars.empty()) continue;
+        const pointGrid grid(theirs[q].scalars, h.halo);
         DynamicList<label> send;
-        for (const label i : nearTo[q])
+        for (const label i : h.nearTo[q])
         {
-            for (const hardSphere::Vector& s : shiftsTo[q])
+            if (nearGrid(h, mine[i].position, q, pairReach(mine[i], dt), grid))
             {
-                const hardSphere::Vector x = mine[i].position + s;
-                if (nearBox(x, lower(q), upper(q), H) && grid.near(x, H))
-                {
-                    send.append(i);
-                    break;
-                }
+                send.append(i);
             }
         }
         result[q].transfer(send);
     }
     return result;
+}
+
+
+//- Did the step speed up own parcels near a neighbour beyond their
+//  allowance (travel > haloMargin times the start path) towards a parcel
+//  of the neighbour's that one of the two processors does not hold? Two
+//  parcels on two processors within reach of each other (pairReach) are
+//  each copied to the other's; others cannot touch unless one of them
+//  went further than its allowance. Each processor sends its own such
+//  parcels near a neighbour (with their reach on the travel they made,
+//  and whether it copied them there) and checks those it receives
+//  against its own parcels near the sender. The count of such pairs
+//  found here.
+template<class Travel>
+label spedUpPairs
+(
+    const haloStep& h,
+    const std::vector<hardSphere::Body>& bodies,
+    const Travel& travel,
+    const scalar dt,
+    label& bytes
+)
+{
+    // Each own parcel's reach on the travel it made (travel(i): at most
+    // how far it went; its reach at least its allowance)
+    auto reachMade = [&](const label i)
+    {
+        return bodies[i].radius + max(haloMargin*startPath(bodies[i], dt), travel(i));
+    };
+    auto spedUp = [&](const label i)
+    {
+        return travel(i) > haloMargin*startPath(bodies[i], dt);
+    };
+
+    std::vector<char> copied(bodies.size(), 0);
+    List<packedRecords> toProc(Pstream::nProcs());
+    for (const label q : h.neighbours)
+    {
+        for (const label i : h.sentTo[q]) copied[i] = 1;
+        DynamicList<scalar> notCopied, alsoCopied;
+        for (const label i : h.nearTo[q])
+        {
+            if (!spedUp(i)) continue;
+            appendPoint(copied[i] ? alsoCopied : notCopied, bodies[i].position, reachMade(i));
+        }
+        for (const label i : h.sentTo[q]) copied[i] = 0;
+        // The sped-up parcels not copied to q, then those copied
+        toProc[q].labels = labelList({notCopied.size()/4, alsoCopied.size()/4});
+        toProc[q].scalars.transfer(notCopied);
+        toProc[q].scalars.append(alsoCopied);
+    }
+    const List<packedRecords> theirs = exchangeRecords(toProc, bytes);
+
+    // Theirs that I do not hold: against all my parcels near them; theirs
+    // that I hold: against mine near them that they do not hold
+    label pairs = 0;
+    for (const label q : h.neighbours)
+    {
+        const packedRecords& r = theirs[q];
+        if (r.labels.size() != 2) continue;
+        const label nNotCopied = r.labels[0];
+        const pointGrid notHeld(SubField<scalar>(r.scalars, 4*nNotCopied), h.halo);
+        const pointGrid held
+        (
+            SubField<scalar>(r.scalars, r.scalars.size() - 4*nNotCopied, 4*nNotCopied),
+            h.halo
+        );
+        for (const label i : h.sentTo[q]) copied[i] = 1;
+        for (const label i : h.nearTo[q])
+        {
+            const hardSphere::Vector& x = bodies[i].position;
+            const scalar R = reachMade(i);
+            pairs +=
+                nearGrid(h, x, q, R, notHeld)
+             || (!copied[i] && nearGrid(h, x, q, R, held));
+        }
+        for (const label i : h.sentTo[q]) copied[i] = 0;
+    }
+    return pairs;
 }
 
 
@@ -323,7 +472,7 @@ void Foam::trajectoryCollisionDetail::buildHalo
     const hardSphere::Box myBox = haloWidth(bodies, dt, h);
     label positionBytes = 0;
     const List<labelList> needs =
-        whoNeeds(bodies, myBox, periodic, h.halo, positionBytes);
+        whoNeeds(bodies, myBox, periodic, dt, h, positionBytes);
 
     List<packedRecords> toProc(Pstream::nProcs());
     forAll(needs, proci)
@@ -414,19 +563,32 @@ bool Foam::trajectoryCollisionDetail::haloHolds
         h.own, owners, dt, taint
     );
 
-    // The farthest an own parcel went: within the halo's allowance? (One
-    // without events went its start's path, within it by the halo's width.)
-    scalar travel = 0;
-    for (int i = 0; i < n; ++i)
+    // How far an own parcel went at most: at the fastest of its speeds in
+    // the step (one without events: its start's path)
+    auto travelOf = [&](const label i)
     {
-        if (!h.own[i] || local.size(i) == 0) continue;
         scalar speed = bodies[i].velocity.norm();
         for (int e = 0; e < local.size(i); ++e)
         {
             speed = max(speed, scalar(local.of(i)[e].velocity.norm()));
         }
-        travel = max(travel, speed*dt + 0.5*bodies[i].acceleration.norm()*sqr(dt));
+        return speed*dt + 0.5*bodies[i].acceleration.norm()*sqr(dt);
+    };
+
+    // The farthest one went: within the halo's allowance? (One without
+    // events went its start's path, within it by the halo's width.)
+    scalar travel = 0;
+    for (int i = 0; i < n; ++i)
+    {
+        if (h.own[i] && local.size(i) > 0) travel = max(travel, travelOf(i));
     }
+    // And no two parcels on two processors met that the halo did not hold
+    // together
+    label bytesSpedUp = 0;
+    const label pairs = spedUpPairs(h, bodies, travelOf, dt, bytesSpedUp);
+    h.bytesSent += bytesSpedUp;
+    h.spedUpPairs = pairs;
+    tainted += pairs;
     label bad = tainted + (travel > h.reach);
     exchangeTime timing;
     reduce(bad, sumOp<label>());

@@ -9,21 +9,28 @@ Description
     copy followed its owner's history (hardSphere/haloCheck.hpp).
 
     Who needs a parcel: every processor one of whose parcels (or their
-    periodic images) is within H of it (centre to centre). The processors'
-    boxes are gathered (six scalars a processor); each sends the
-    positions of its parcels within H of a neighbour's box (along every
-    axis) to that neighbour, which sends back, as copies, its parcels
-    within H of one of them. Only positions, parcels and histories travel,
-    and only to the processors that need them.
+    periodic images) is within reach of it: centre to centre no further
+    than their two reaches, a parcel's reach being its radius plus f
+    times its path of the step's start (|U| dt + |a| dt^2/2), f = 1.5.
+    The relation is symmetric: of two parcels within reach, each is
+    copied to the other's processor. The processors' boxes are gathered
+    (six scalars a processor); each sends the positions and reaches of
+    its parcels within H of a neighbour's box (along every axis) to that
+    neighbour, which sends back, as copies, its parcels within reach of
+    one of them. Only positions, parcels, histories and the sped-up
+    parcels below travel, and only to the processors that need them.
 
-    The halo width: H = 2 r + 2 f s, with r the largest radius, s the
-    longest path of the step's start (|U| dt + |a| dt^2/2, over all
-    parcels) and f = 1.5. A parcel beyond the halo of a processor's parcels
-    can then touch one of them within the step only if the two travel more
-    than 2 f s together: the check of the step asks that no parcel went
-    further than f s (on the speeds the step reached; collisions can speed
-    a parcel up). Longer chains of collisions that reach into the halo
-    from beyond it are found by the histories.
+    The halo width H = 2 r + 2 f s, with r the largest radius and s the
+    longest path of the step's start over all parcels, is the most two
+    reaches add up to. Two parcels not within reach can touch within the
+    step only if one of them went further than f times its start path (a
+    collision sped it up). The check asks that no parcel went further
+    than f s; each processor sends its own parcels that went beyond
+    their allowance and are near a neighbour (with their reach on the
+    travel they made, and whether they were copied there), and the
+    neighbour looks for its own parcels within reach of them that one of
+    the two processors did not hold. Longer chains of collisions that
+    reach into the halo from beyond it are found by the histories.
 
 SourceFiles
     haloExchange.C
@@ -55,10 +62,19 @@ struct haloStep
     //- Copies received from each processor, in the order received
     List<labelList> receivedFrom;
 
-    scalar halo = 0;         //!< width H
-    scalar reach = 0;        //!< most travel the check allows, r + 2 s
+    //- The processors' boxes (of their parcels' centres)
+    std::vector<hardSphere::Box> boxes;
+    //- The processors whose box is within H of an image of this one's,
+    //  with the shifts of those images
+    DynamicList<label> neighbours;
+    List<std::vector<hardSphere::Vector>> shiftsTo;
+    //- Own bodies within H of each neighbour's box (by one of the shifts)
+    List<labelList> nearTo;
+    scalar halo = 0;         //!< width H: the largest sum of two reaches
+    scalar reach = 0;        //!< most travel the check allows, f s
     label copies = 0;
     label bytesSent = 0;
+    label spedUpPairs = 0;   //!< pairs the check found the halo missed
 };
 
 //- Build the step's bodies: this processor's own (on entry, all of
@@ -76,8 +92,10 @@ void buildHalo
 //  indices in the order of their identities): is the decomposed step the
 //  whole scene's step? Sends the histories of the copies to where they
 //  were copied, checks the copies received, and the speeds reached
-//  (reach). True on all processors, or false on all. tainted: own parcels
-//  found tainted here.
+//  (reach) and the parcels sped up beyond their allowance. True on all
+//  processors, or false on all. tainted: own parcels found tainted here,
+//  and parcels found within reach of a sped-up one that the halo did not
+//  hold with them.
 bool haloHolds
 (
     haloStep& h,

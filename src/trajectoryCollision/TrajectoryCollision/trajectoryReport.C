@@ -168,7 +168,8 @@ void Foam::trajectoryReport::openFile(const std::vector<column>& cols)
         << " of one processor; bytesMax: most bytes one processor sent;"
         << " facesMax: most wall faces one processor held (those near its"
         << " parcels);"
-        << " tainted: own parcels the halo check found tainted" << nl
+        << " tainted: own parcels the halo check found tainted (or within"
+        << " reach of a sped-up parcel the halo did not hold with them)" << nl
         << "# cluster: parcels in the largest cluster of the step (joined by"
         << " its pair collisions and resting contacts; decomposed: on one"
         << " processor, its own parcels and copies);"
