@@ -38,7 +38,7 @@ every case once a round, so that a drift of the machine's speed during
 the script reaches all rows alike.
 
 Then a projection to 16 .. 1024 ranks of a 1e6-parcel scene of the same
-kind (not run): see project().
+kind (not run; needs the 4-rank rows): see project().
 """
 
 import argparse
@@ -104,24 +104,34 @@ def measure(case):
     return row
 
 
-def project(n1, cost, factor, H, N=1e6):
+def effectiveWidth(copiesPerOwn, L):
+    """The width W of the shell of copies that a copies / own fraction
+    measured on 4 ranks (2 x 2 pillars of the box L: L x L/2 x L/2, two
+    faces and an edge towards the neighbours) gives: copies / own =
+    4 W/L + 4 (W/L)^2."""
+    return L*(-1 + math.sqrt(1 + copiesPerOwn))/2
+
+
+def project(cost, W, N=1e6):
     """The model's CPU per step on P ranks for N parcels: own N/P plus the
     copies, each costing the serial per-parcel cost (measured), plus the
     exchange (each rank sends its boundary parcels' positions, copies and
     histories: about 200 bytes a copy, at 1 GB/s, and 26 neighbours at
-    5 us latency per message, 3 messages a step). Copies: the parcels
-    within H of a cubic subdomain of side l = L/P^(1/3) (L the box of N
-    parcels at 2 % solids): ((l + 2H)^3 - l^3)/l^3 of own, an upper bound
-    for interior subdomains (scotch blocks are about cubes). H: the halo
-    width of the model (2 r + 3 s_max, see haloExchange.H)."""
+    5 us latency per message, 4 messages a step). Copies: the parcels
+    within W of a cubic subdomain of side l = L/P^(1/3) (L the box of N
+    parcels at 2 % solids): ((l + 2W)^3 - l^3)/l^3 of own (scotch blocks
+    are about cubes), with W the width the copies measured on 4 ranks
+    give (effectiveWidth): the pairs' reaches do not depend on the
+    decomposition. (The halo width H, the largest sum of two reaches, is
+    the bound W <= H.)"""
     L = (N*math.pi/6*dilute.D**3/dilute.PHI)**(1/3)
     rows = []
     for P in (16, 64, 256, 1024):
         l = L/P**(1/3)
-        f = ((l + 2*H)**3 - l**3)/l**3
+        f = ((l + 2*W)**3 - l**3)/l**3
         own = N/P
         compute = cost*own*(1 + f)
-        comm = 200*own*f/1e9 + 26*3*5e-6
+        comm = 200*own*f/1e9 + 26*4*5e-6
         rows.append((P, own, f, 1e3*compute, 1e3*comm, 1e3*(compute + comm)))
     return L, rows
 
@@ -188,10 +198,15 @@ def main():
     for factor, cost in serialCost.items():
         s = vmax*dilute.DT*factor
         H = 2*0.5*dilute.D + 2*1.5*s
-        Lp, rows = project(n, cost, factor, H)
+        four = best.get((factor, 4, "trajectory"))
+        if four is None:
+            continue
+        W = effectiveWidth(four["copiesMax"]/four["ownMax"], L)
+        Lp, rows = project(cost, W)
         print()
         print("Projection, 1e6 parcels (box %.3f m), step %g d: serial cost %.2f us per parcel-step "
-              "(measured), halo H = %.2f mm" % (Lp, 0.1*factor, 1e6*cost, 1e3*H))
+              "(measured), copies within W = %.2f mm of a subdomain (from the copies on 4 ranks; "
+              "halo width H = %.2f mm)" % (Lp, 0.1*factor, 1e6*cost, 1e3*W, 1e3*H))
         print()
         print("| ranks | own per rank | copies / own | compute [ms/step] | exchange [ms/step] "
               "| model per rank [ms/step] |")

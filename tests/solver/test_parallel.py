@@ -82,25 +82,29 @@ class ParallelSerial(unittest.TestCase):
         self.assertLess(serial[dt][0].U[0], 0)
 
     def test_pushAcrossTheBoundaryBeyondTheHalo(self):
-        """A fast sphere A hits a resting B next to the slab boundary x =
-        0.05; B, sped up from rest, crosses the boundary and hits the
-        resting C on the next rank, all in the first step (at 0.2 dt and
-        0.73 dt). No pair is within reach of the other as the halo counts
-        it at the step's start (radii plus 1.5 times their start paths: B
-        and C rest, 3 R apart; A and C 5.4 R apart, reach 5 R), so neither
-        rank holds a copy of the other's spheres; only the check of the
-        sped-up spheres (B went beyond its allowance) finds the pair: the
-        step is resolved replicated, and gives the serial answer."""
+        """A sphere sped up across the slab boundary x = 0.05 within its
+        first step: a heavier sphere A (radius 1.52 R, path u = 2 R in the
+        step, the longest) hits a resting D (R) at 0.005 dt; D, now at
+        1.48 times A's speed, crosses the boundary and meets E (R), which
+        comes towards it at 0.7 times A's speed from the next rank, at
+        0.985 dt. No pair is within reach as the halo counts it at the
+        step's start (radii plus 1.5 times each one's start path, at least
+        0.7 times the longest path: D and E 6.28 R apart, reach 6.2 R), so
+        neither rank holds a copy of the other's spheres, and no sphere
+        goes further than the halo allows any (1.5 u). Only the check of
+        the sped-up spheres (D went 1.48 u, beyond its 1.05 u) finds the
+        pair: the step is resolved replicated, and gives the serial
+        answer."""
         dt = 1e-4
-        V = 2 * R / dt                  # A's path in the step: 2 R
-        xB = 0.05 - 0.3 * R
-        parcels = [Parcel((xB - 2.4 * R, 0.05, 0.05), (V, 0, 0), d=2 * R),
-                   Parcel((xB, 0.05, 0.05), (0, 0, 0), d=2 * R),
-                   Parcel((xB + 3 * R, 0.05, 0.05), (0, 0, 0), d=2 * R)]
+        u = 2 * R
+        xD = 0.05 - 1.5 * R
+        parcels = [Parcel((xD - 2.53 * R, 0.05, 0.05), (u / dt, 0, 0), d=3.04 * R),
+                   Parcel((xD, 0.05, 0.05), (0, 0, 0), d=2 * R),
+                   Parcel((xD + 6.28 * R, 0.05, 0.05), (-0.7 * u / dt, 0, 0), d=2 * R)]
         serial = BoxCase(os.path.join(WORK, "Parallel_push1"), deltaT=dt, endTime=2 * dt,
                          cells=(20, 20, 20), coeffs=self.coeffs).run(parcels)
-        # the chain happened: C moves, B almost stopped behind it
-        self.assertGreater(serial[dt][2].U[0], 0.5 * V)
+        # D and E met in the first step: E turned back
+        self.assertGreater(serial[dt][2].U[0], 0)
         for n in (2, 4):
             case = BoxCase(os.path.join(WORK, "Parallel_push%d" % n), deltaT=dt, endTime=2 * dt,
                            cells=(20, 20, 20), coeffs=self.coeffs)

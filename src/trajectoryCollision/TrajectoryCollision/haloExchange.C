@@ -39,8 +39,13 @@ struct packedHistory
 };
 
 //- The halo's allowance for parcels that speed up in the step: a parcel
-//  may travel this many times its path of the step's start
+//  may travel this many times its path of the step's start, and this
+//  fraction of the longest path at least (a collision of two equal
+//  spheres leaves neither faster than the root of their speeds' squares
+//  summed: a sphere the step speeds up beyond that floor needs two of the
+//  fastest in one collision)
 static const scalar haloMargin = 1.5;
+static const scalar pathFloor = 0.7;
 
 //- A body's path in the step at the speed and acceleration of its start
 inline scalar startPath(const hardSphere::Body& b, const scalar dt)
@@ -48,11 +53,17 @@ inline scalar startPath(const hardSphere::Body& b, const scalar dt)
     return b.velocity.norm()*dt + 0.5*b.acceleration.norm()*sqr(dt);
 }
 
-//- How far from its start a body can touch another within the step, as
-//  the halo allows: its radius and the margin times its start path
-inline scalar pairReach(const hardSphere::Body& b, const scalar dt)
+//- How far a body may travel in the step, as the halo allows
+inline scalar allowance(const hardSphere::Body& b, const scalar dt, const haloStep& h)
 {
-    return b.radius + haloMargin*startPath(b, dt);
+    return haloMargin*max(startPath(b, dt), pathFloor*h.longestPath);
+}
+
+//- How far from its start a body can touch another within the step, as
+//  the halo allows: its radius and its allowance
+inline scalar pairReach(const hardSphere::Body& b, const scalar dt, const haloStep& h)
+{
+    return b.radius + allowance(b, dt, h);
 }
 
 //- The halo's width H and the travel the check allows, from the largest
@@ -80,6 +91,7 @@ hardSphere::Box haloWidth
     }
     h.halo = 2*r + 2*haloMargin*s;
     h.reach = haloMargin*s;
+    h.longestPath = s;
     return box;
 }
 
@@ -316,7 +328,7 @@ List<labelList> whoNeeds
         DynamicList<scalar> near(4*h.nearTo[q].size());
         for (const label i : h.nearTo[q])
         {
-            appendPoint(near, mine[i].position, pairReach(mine[i], dt));
+            appendPoint(near, mine[i].position, pairReach(mine[i], dt, h));
         }
         toProc[q].scalars.transfer(near);
         if (toProc[q].scalars.size()) toProc[q].labels.setSize(1, 0);
@@ -331,7 +343,7 @@ List<labelList> whoNeeds
         DynamicList<label> send;
         for (const label i : h.nearTo[q])
         {
-            if (nearGrid(h, mine[i].position, q, pairReach(mine[i], dt), grid))
+            if (nearGrid(h, mine[i].position, q, pairReach(mine[i], dt, h), grid))
             {
                 send.append(i);
             }
@@ -343,7 +355,7 @@ List<labelList> whoNeeds
 
 
 //- Did the step speed up own parcels near a neighbour beyond their
-//  allowance (travel > haloMargin times the start path) towards a parcel
+//  allowance (travel > allowance) towards a parcel
 //  of the neighbour's that one of the two processors does not hold? Two
 //  parcels on two processors within reach of each other (pairReach) are
 //  each copied to the other's; others cannot touch unless one of them
@@ -366,11 +378,11 @@ label spedUpPairs
     // how far it went; its reach at least its allowance)
     auto reachMade = [&](const label i)
     {
-        return bodies[i].radius + max(haloMargin*startPath(bodies[i], dt), travel(i));
+        return bodies[i].radius + max(allowance(bodies[i], dt, h), travel(i));
     };
     auto spedUp = [&](const label i)
     {
-        return travel(i) > haloMargin*startPath(bodies[i], dt);
+        return travel(i) > allowance(bodies[i], dt, h);
     };
 
     std::vector<char> copied(bodies.size(), 0);

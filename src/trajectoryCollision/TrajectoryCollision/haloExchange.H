@@ -72,6 +72,7 @@ struct haloStep
     List<labelList> nearTo;
     scalar halo = 0;         //!< width H: the largest sum of two reaches
     scalar reach = 0;        //!< most travel the check allows, f s
+    scalar longestPath = 0;  //!< s, the longest path of the step's start
     label copies = 0;
     label bytesSent = 0;
     label spedUpPairs = 0;   //!< pairs the check found the halo missed
