@@ -17,10 +17,14 @@ oversubscribed; MPI yields while idle (OMPI_MCA_mpi_yield_when_idle 1) so
 that the CPU times below count work, not waiting.
 
 Figures, per step (from the end of the first step to the end of the last):
-  model cpu    the CPU time of the model's own work (collisions.dat cpuMin,
-               cpuMax: least and most over the ranks; decomposed, less the
-               time in the model's exchanges), and the most over the ranks
-               against the serial figure
+  model cpu    the CPU time of the model's own work per step on each rank
+               (decomposed, less the time in the model's exchanges), the
+               rank's mean over the steps (collisions.dat cpuMeanMin,
+               cpuMeanMax: of the least and the most busy rank), and the
+               busiest rank's against the serial figure
+  slowest      the mean over the steps of the most one rank spent in a
+               step (collisions.dat cpuMax; which rank that is changes
+               from step to step), and against the serial figure
   exchanges    the most CPU time one rank spent in the model's exchanges
                (collisions.dat exchangeMax): there it waits for the others
                (MPI polls), so it is mostly the imbalance of the ranks' work
@@ -97,6 +101,7 @@ def measure(case):
         rows = read_collisions(case)[1:]
         col = lambda c: [r[c] for r in rows]  # noqa: E731
         row.update(cpuMin=mean(col("cpuMin")), cpuMax=mean(col("cpuMax")),
+                   meanMin=rows[-1]["cpuMeanMin"], meanMax=rows[-1]["cpuMeanMax"],
                    exchangeMax=mean(col("exchangeMax")),
                    copiesMax=mean(col("copiesMax")), ownMax=mean(col("ownMax")),
                    bytesMax=mean(col("bytesMax")), replicated=sum(col("replicated")),
@@ -155,10 +160,11 @@ def main():
     models = ["none", "trajectory"] + (["traj-replicated"] if args.replicated else [])
     vmax = max(math.sqrt(sum(u*u for u in p.U)) for p in parcels)
 
-    print("| step | ranks | model | model cpu per rank [ms/step] (min - max) | max / serial "
+    print("| step | ranks | model | model cpu per rank [ms/step] (min - max) | busiest / serial "
+          "| slowest of each step [ms/step] | max / serial "
           "| exchanges (most) [ms/step] | solver [ms/step] | none [ms/step] | x none | own (fullest rank) | copies (most) "
           "| copies / own | bytes sent (most) | replicated steps |")
-    print("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    print("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     # Every case prepared first, then run in rounds (each round runs every
     # case once): a drift of the machine's speed over the script's minutes
     # then reaches every row alike. The fastest run of each case counts.
@@ -183,14 +189,15 @@ def main():
             for model in models[1:]:
                 r = best[(factor, ranks, model)]
                 if ranks == 1 and model == "trajectory":
-                    serial = r["cpuMax"]
+                    serial = r["meanMax"]
                     serialCost[factor] = serial/n
                 ratio = r["cpuMax"]/serial if serial else float("nan")
+                busiest = r["meanMax"]/serial if serial else float("nan")
                 copies = r["copiesMax"] if ranks > 1 else 0
                 own = r["ownMax"] if ranks > 1 else n
-                print("| %g d | %d | %s | %.1f - %.1f | %.2f | %.1f | %.1f | %.1f | %.2f | %d | %d | %.3f | %d | %d / %d |"
-                      % (0.1*factor, ranks, model, 1e3*r["cpuMin"], 1e3*r["cpuMax"], ratio,
-                         1e3*r["exchangeMax"],
+                print("| %g d | %d | %s | %.1f - %.1f | %.2f | %.1f | %.2f | %.1f | %.1f | %.1f | %.2f | %d | %d | %.3f | %d | %d / %d |"
+                      % (0.1*factor, ranks, model, 1e3*r["meanMin"], 1e3*r["meanMax"], busiest,
+                         1e3*r["cpuMax"], ratio, 1e3*r["exchangeMax"],
                          1e3*r["solver"], 1e3*none["solver"], r["solver"]/none["solver"],
                          own, copies, copies/own, r["bytesMax"] if ranks > 1 else 0,
                          r["replicated"] if ranks > 1 else 0, r["steps"]), flush=True)

@@ -379,9 +379,12 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
     const scalar exchange = exchangeTime::total() - exchangeStart;
     const scalar cpu = threadCpuTime() - cpuStart - exchange;
     figures.cpuMin = figures.cpuMax = cpu;
+    figures.cpuMeanMin = figures.cpuMeanMax = report_.meanCpu(cpu);
     figures.exchangeMax = exchange;
     reduce(figures.cpuMin, minOp<scalar>());
     reduce(figures.cpuMax, maxOp<scalar>());
+    reduce(figures.cpuMeanMin, minOp<scalar>());
+    reduce(figures.cpuMeanMax, maxOp<scalar>());
     reduce(figures.exchangeMax, maxOp<scalar>());
     report_.write(stats, cpu, settings_.restingSpeed > 0, gravity_, figures);
 }

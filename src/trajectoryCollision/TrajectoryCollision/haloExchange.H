@@ -10,8 +10,9 @@ Description
 
     Who needs a parcel: every processor one of whose parcels (or their
     periodic images) is within reach of it: centre to centre no further
-    than their two reaches, a parcel's reach being its radius plus f
-    times its path of the step's start (|U| dt + |a| dt^2/2), f = 1.5.
+    than their two reaches, a parcel's reach being its radius plus its
+    allowance, f = 1.5 times its path of the step's start (|U| dt +
+    |a| dt^2/2) or of 0.7 times the longest path, the larger.
     The relation is symmetric: of two parcels within reach, each is
     copied to the other's processor. The processors' boxes are gathered
     (six scalars a processor); each sends the positions and reaches of
@@ -23,7 +24,7 @@ Description
     The halo width H = 2 r + 2 f s, with r the largest radius and s the
     longest path of the step's start over all parcels, is the most two
     reaches add up to. Two parcels not within reach can touch within the
-    step only if one of them went further than f times its start path (a
+    step only if one of them went further than its allowance (a
     collision sped it up). The check asks that no parcel went further
     than f s; each processor sends its own parcels that went beyond
     their allowance and are near a neighbour (with their reach on the

@@ -17,6 +17,9 @@ Foam::trajectoryReport::trajectoryReport
     time_(time),
     cloudName_(cloudName),
     totals_(),
+    cpuSum_(0),
+    cpuSteps_(0),
+    firstStepSeen_(false),
     filePtr_()
 {}
 
@@ -76,7 +79,9 @@ std::vector<Foam::trajectoryReport::column> Foam::trajectoryReport::columns
         count("tainted", p.tainted, "tainted", P),
         count("cluster", s.largestCluster, "largest cluster", A),
         count("settled", s.settled, "settled", G),
-        value("exchangeMax", p.exchangeMax, "exchanges max", P, " ms", 1e3)
+        value("exchangeMax", p.exchangeMax, "exchanges max", P, " ms", 1e3),
+        value("cpuMeanMin", p.parallel ? p.cpuMeanMin : cpu, "", N, "", 1),
+        value("cpuMeanMax", p.parallel ? p.cpuMeanMax : cpu, "", N, "", 1)
     };
 }
 
@@ -176,6 +181,9 @@ void Foam::trajectoryReport::openFile(const std::vector<column>& cols)
         << " settled: bounce series that ended in the step" << nl
         << "# exchangeMax: most CPU time one processor spent in the model's"
         << " exchanges, waiting for the others included [s]" << nl
+        << "# cpuMeanMin, cpuMeanMax: each processor's mean cpu per step in"
+        << " this run, over the steps after the first (at the first: its"
+        << " cpu), least and most over the processors [s]" << nl
         << "#";
     for (const column& c : cols)
     {
@@ -186,6 +194,19 @@ void Foam::trajectoryReport::openFile(const std::vector<column>& cols)
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::trajectoryReport::meanCpu(const scalar cpu)
+{
+    if (!firstStepSeen_)
+    {
+        firstStepSeen_ = true;
+        return cpu;
+    }
+    cpuSum_ += cpu;
+    ++cpuSteps_;
+    return cpuSum_/cpuSteps_;
+}
+
 
 void Foam::trajectoryReport::write
 (

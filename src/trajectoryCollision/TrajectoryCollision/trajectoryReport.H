@@ -49,6 +49,8 @@ struct parallelFigures
     scalar cpuMax = 0;       //!< the model's CPU time, most of one processor
     scalar exchangeMax = 0;  //!< CPU time in the model's exchanges (waiting
                              //   for the others included), most of one
+    scalar cpuMeanMin = 0;   //!< each processor's mean CPU time per step
+    scalar cpuMeanMax = 0;   //   in this run (meanCpu): least and most
 };
 
 
@@ -68,6 +70,12 @@ class trajectoryReport
 
         //- Counts since the start of this run
         hardSphere::StepStatistics totals_;
+
+        //- This processor's model CPU time summed over this run's steps
+        //  after its first, and their number (meanCpu)
+        scalar cpuSum_;
+        label cpuSteps_;
+        bool firstStepSeen_;
 
         //- collisions.dat (master only, opened at the first row)
         autoPtr<OFstream> filePtr_;
@@ -131,6 +139,12 @@ public:
 
 
     // Member Functions
+
+        //- This processor's mean model CPU time per step in this run,
+        //  with this step's cpu added: over the steps after the run's
+        //  first (which also builds the model's storage; at the first
+        //  step, its cpu)
+        scalar meanCpu(const scalar cpu);
 
         //- Add the step to the totals, log its line (resting contacts and
         //  settled parcels when switched on) and write its row; cpu: the
