@@ -80,8 +80,8 @@ std::vector<Foam::trajectoryReport::column> Foam::trajectoryReport::columns
         count("cluster", s.largestCluster, "largest cluster", A),
         count("settled", s.settled, "settled", G),
         value("exchangeMax", p.exchangeMax, "exchanges max", P, " ms", 1e3),
-        value("cpuMeanMin", p.parallel ? p.cpuMeanMin : cpu, "", N, "", 1),
-        value("cpuMeanMax", p.parallel ? p.cpuMeanMax : cpu, "", N, "", 1)
+        value("cpuMeanMin", p.cpuMeanMin, "", N, "", 1),
+        value("cpuMeanMax", p.cpuMeanMax, "", N, "", 1)
     };
 }
 
