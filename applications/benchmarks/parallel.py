@@ -7,7 +7,7 @@ per step at the rms speed) and at ten times it (about one diameter per
 step, where the model is worth most).
 
     source etc/bashrc && /usr/bin/python3 applications/benchmarks/parallel.py
-        [--size 1e5] [--steps 20] [--repeat 2] [--ranks 1 2 4]
+        [--size 1e5] [--steps 20] [--repeat 3] [--ranks 1 2 4]
         [--factors 1 10] [--replicated] [--work DIR]
 
 Decomposition: 'simple' slabs along x on 2 ranks, 'hierarchical' 2 x 2
@@ -145,8 +145,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--size", type=float, default=1e5)
     ap.add_argument("--steps", type=int, default=20)
-    ap.add_argument("--repeat", type=int, default=2,
-                    help="runs of each case; the fastest counts (default 2)")
+    ap.add_argument("--repeat", type=int, default=3,
+                    help="runs of each case; the fastest counts (default 3)")
     ap.add_argument("--ranks", type=int, nargs="+", default=[1, 2, 4])
     ap.add_argument("--factors", type=float, nargs="+", default=[1, 10],
                     help="time steps, in units of the scene's 1e-4 s")

@@ -66,16 +66,25 @@ class ParallelSerial(unittest.TestCase):
         self.assertLess(worst, tol)
         return worst
 
-    def test_boundaryScene(self):
-        parcels, dt = boundaryScene()
-        serial = BoxCase(os.path.join(WORK, "Parallel_boundary1"), deltaT=dt, endTime=3 * dt,
-                         cells=(20, 20, 20), coeffs=self.coeffs).run(parcels)
+    def againstSerial(self, name, parcels, **kw):
+        """The scene run serially and on 2 and 4 ranks, whose states at
+        every written time must be the serial ones (1e-10). Returns the
+        serial states and the decomposed cases."""
+        serial = BoxCase(os.path.join(WORK, "Parallel_%s1" % name), cells=(20, 20, 20),
+                         coeffs=self.coeffs, **kw).run(parcels)
+        cases = []
         for n in (2, 4):
-            case = BoxCase(os.path.join(WORK, "Parallel_boundary%d" % n), deltaT=dt, endTime=3 * dt,
-                           cells=(20, 20, 20), coeffs=self.coeffs)
+            case = BoxCase(os.path.join(WORK, "Parallel_%s%d" % (name, n)), cells=(20, 20, 20),
+                           coeffs=self.coeffs, **kw)
             par = case.run(parcels, nProcs=n)
             for t in sorted(serial):
                 self.compare(serial[t], par[t], 1e-10)
+            cases.append(case)
+        return serial, cases
+
+    def test_boundaryScene(self):
+        parcels, dt = boundaryScene()
+        serial, _ = self.againstSerial("boundary", parcels, deltaT=dt, endTime=3 * dt)
         # the collisions happened: the cradle's last sphere (e = 0.9: no
         # unique answer for a touching chain, only serial = parallel) moves
         self.assertGreater(serial[dt][10].U[0], 0.5)
@@ -101,16 +110,10 @@ class ParallelSerial(unittest.TestCase):
         parcels = [Parcel((xD - 2.53 * R, 0.05, 0.05), (u / dt, 0, 0), d=3.04 * R),
                    Parcel((xD, 0.05, 0.05), (0, 0, 0), d=2 * R),
                    Parcel((xD + 6.28 * R, 0.05, 0.05), (-0.7 * u / dt, 0, 0), d=2 * R)]
-        serial = BoxCase(os.path.join(WORK, "Parallel_push1"), deltaT=dt, endTime=2 * dt,
-                         cells=(20, 20, 20), coeffs=self.coeffs).run(parcels)
+        serial, cases = self.againstSerial("push", parcels, deltaT=dt, endTime=2 * dt)
         # D and E met in the first step: E turned back
         self.assertGreater(serial[dt][2].U[0], 0)
-        for n in (2, 4):
-            case = BoxCase(os.path.join(WORK, "Parallel_push%d" % n), deltaT=dt, endTime=2 * dt,
-                           cells=(20, 20, 20), coeffs=self.coeffs)
-            par = case.run(parcels, nProcs=n)
-            for t in sorted(serial):
-                self.compare(serial[t], par[t], 1e-10)
+        for case in cases:
             first = re.search(r"trajectory: .*", case.log).group(0)
             self.assertIn("replicated 1, copies 0,", first)
 
