@@ -282,8 +282,8 @@ void findNeighbours
     }
 }
 
-//- The own parcel i near q's box (by one of the shifts to q), within
-//  reach R of a point of the grid?
+//- Is an own parcel at x (of reach R), by one of the shifts to q, near
+//  q's box and within reach of a point of the grid?
 bool nearGrid
 (
     const haloStep& h,
@@ -599,7 +599,6 @@ bool Foam::trajectoryCollisionDetail::haloHolds
     label bytesSpedUp = 0;
     const label pairs = spedUpPairs(h, bodies, travelOf, dt, bytesSpedUp);
     h.bytesSent += bytesSpedUp;
-    h.spedUpPairs = pairs;
     tainted += pairs;
     label bad = tainted + (travel > h.reach);
     exchangeTime timing;

@@ -76,7 +76,6 @@ struct haloStep
     scalar longestPath = 0;  //!< s, the longest path of the step's start
     label copies = 0;
     label bytesSent = 0;
-    label spedUpPairs = 0;   //!< pairs the check found the halo missed
 };
 
 //- Build the step's bodies: this processor's own (on entry, all of
