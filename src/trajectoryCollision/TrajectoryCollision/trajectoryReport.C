@@ -19,7 +19,6 @@ Foam::trajectoryReport::trajectoryReport
     totals_(),
     cpuSum_(0),
     cpuSteps_(0),
-    firstStepSeen_(false),
     filePtr_()
 {}
 
@@ -197,14 +196,12 @@ void Foam::trajectoryReport::openFile(const std::vector<column>& cols)
 
 Foam::scalar Foam::trajectoryReport::meanCpu(const scalar cpu)
 {
-    if (!firstStepSeen_)
+    if (cpuSteps_++ == 0)
     {
-        firstStepSeen_ = true;
         return cpu;
     }
     cpuSum_ += cpu;
-    ++cpuSteps_;
-    return cpuSum_/cpuSteps_;
+    return cpuSum_/(cpuSteps_ - 1);
 }
 
 

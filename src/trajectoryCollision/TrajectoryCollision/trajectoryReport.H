@@ -72,10 +72,9 @@ class trajectoryReport
         hardSphere::StepStatistics totals_;
 
         //- This processor's model CPU time summed over this run's steps
-        //  after its first, and their number (meanCpu)
+        //  after its first, and the steps of this run so far (meanCpu)
         scalar cpuSum_;
         label cpuSteps_;
-        bool firstStepSeen_;
 
         //- collisions.dat (master only, opened at the first row)
         autoPtr<OFstream> filePtr_;
