@@ -100,12 +100,12 @@ def measure(case):
     if case.model == "trajectory":
         rows = read_collisions(case)[1:]
         col = lambda c: [r[c] for r in rows]  # noqa: E731
-        row.update(cpuMin=mean(col("cpuMin")), cpuMax=mean(col("cpuMax")),
+        row.update(cpuMax=mean(col("cpuMax")),
                    meanMin=rows[-1]["cpuMeanMin"], meanMax=rows[-1]["cpuMeanMax"],
                    exchangeMax=mean(col("exchangeMax")),
                    copiesMax=mean(col("copiesMax")), ownMax=mean(col("ownMax")),
                    bytesMax=mean(col("bytesMax")), replicated=sum(col("replicated")),
-                   tainted=sum(col("tainted")), steps=len(rows))
+                   steps=len(rows))
     return row
 
 
