@@ -18,6 +18,7 @@ add_executable(hardSphereTests
     unit/warmStartTest.cpp
     unit/haloCheckTest.cpp
     unit/eventCountsTest.cpp
+    unit/sweptGridTest.cpp
 )
 target_link_libraries(hardSphereTests PRIVATE hardSphere hardSphereReferenceSolver
     GTest::gtest_main Threads::Threads)

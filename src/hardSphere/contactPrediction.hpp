@@ -97,11 +97,12 @@ class ContactPrediction
             && approach <= d.norm()*std::max(rules::restingTolerance*speed, restingFloor);
     }
 
-    //- Predict body i's earliest wall contact from time now.
+    //- Predict body i's earliest wall contact from time now, among the
+    //  faces that meet its path's box.
     //  (Walls are never left to the resting solution alone: what it did not
     //  converge, and every knock towards a wall, is a collision, so that no
     //  sphere sinks into a wall.)
-    void walls(int i, double now)
+    void walls(int i, double now, const Box& path)
     {
         if (scene_.faces.empty())
         {
@@ -117,7 +118,7 @@ class ContactPrediction
         // the body inside a wall (among the faces its path meets)?
         const bool checkInside = startOverlaps_ && scene_.counts(i);
         bool inside = false;
-        scene_.queryFaces(scene_.sweptBox(i), [&](int f)
+        scene_.queryFaces(path, [&](int f)
         {
             if (checkInside && !inside)
             {
@@ -170,14 +171,15 @@ public:
     //  partners of higher rank (the first pass sees each pair once).
     void operator()(int i, double now, bool pairsAbove)
     {
-        scene_.queryImages(scene_.sweptBox(i), [&](int j, int k)
+        const Box path = scene_.sweptBox(i);
+        scene_.queryImages(path, [&](int j, int k)
         {
             if (j != i && (!pairsAbove || scene_.after(j, i)))
             {
                 pair(i, j, k, now);
             }
         });
-        walls(i, now);
+        walls(i, now, path);
     }
 
     //- Count the bodies predicted from now on that are inside a wall in

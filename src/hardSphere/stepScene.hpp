@@ -263,7 +263,7 @@ struct StepScene
             boxes[i] = sweptBox(i);
             extent.include(boxes[i]);
         }
-        bodyGrid.build(cellSizeFor(bodies), boxes);
+        bodyGrid.build(cellSizeFor(bodies), boxes, true);
     }
 
     //- A body's move in the step: the path registered anew in the grid

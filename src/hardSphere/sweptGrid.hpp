@@ -8,7 +8,13 @@
 //
 // Layout, for speed: the boxes known when the grid is built go into a dense
 // grid over their extent, stored as one array of items sorted by cell (CSR,
-// built by counting sort, no allocation per item). A box that changes later
+// built by counting sort, no allocation per item). With singleCell (the
+// bodies' grid), a box no larger than a cell is registered once, in the
+// cell of its lower corner, together with a copy of the box: a query scans
+// the cells from one below its own lower corner, row by row (a row of cells
+// is contiguous), tests the copies in place and needs no mark against
+// visiting an item twice; the items' own arrays are touched only for the
+// few whose box meets. Larger boxes go into every cell they overlap. A box that changes later
 // (a sphere after a collision) is added to a small hash grid; its old dense
 // entries stay and are merely visited in vain. An item whose box would cover
 // more than maxCellsPerItem cells goes to an "oversized" list that every
@@ -89,9 +95,23 @@ private:
     Vector origin_ = Vector::Zero();
     long nx_ = 0, ny_ = 0, nz_ = 0;
 
-    // Dense part (CSR)
+    // Dense part (CSR): the items in every cell their box overlaps
     std::vector<int> cellStart_;
     std::vector<int> cellItems_;
+
+    // Dense part of the boxes no larger than a cell (singleCell): each
+    // item once, in the cell of its box's lower corner, with its box as
+    // registered (grown by round-off)
+    struct Entry
+    {
+        Box box;
+        int item;
+    };
+    bool singleCell_ = false;
+    std::vector<int> smallStart_;
+    std::vector<Entry> smallEntries_;
+    std::vector<int> smallCell_;        //!< build's work array
+    std::vector<char> movedSinceBuild_;     //!< item moved since the build
 
     // Hash part, for boxes that changed after the build
     std::unordered_map<std::uint64_t, std::vector<int>> moved_;
@@ -183,8 +203,10 @@ private:
 
 public:
     //- Build over the given boxes (one per item) with cells of about
-    //  cellSize, grown where the extent would need too many cells.
-    void build(double cellSize, const std::vector<Box>& boxes)
+    //  cellSize, grown where the extent would need too many cells. With
+    //  singleCell, the boxes no larger than a cell are registered once
+    //  (see the top of this file).
+    void build(double cellSize, const std::vector<Box>& boxes, bool singleCell = false)
     {
         requirePositive(cellSize, "search grid cell size");
         const int n = boxes.size();
@@ -195,16 +217,18 @@ public:
             extent.include(Vector::Zero());
         }
         const Vector size = (extent.upper - extent.lower).cwiseMax(cellSize);
-        // At most ~2 cells per item: a dilute scene gets cells larger than
-        // its paths (a few candidates per query) instead of a grid mostly
-        // empty and larger than the caches
-        const double maxCells = std::max(2.0*n, 4096.0);
+        // At most ~2 cells per item (4 with singleCell, whose queries scan
+        // a cell more each way): a dilute scene gets cells larger than its
+        // paths (a few candidates per query) instead of a grid mostly empty
+        // and larger than the caches
+        const double maxCells = std::max((singleCell ? 4.0 : 2.0)*n, 4096.0);
         cellSize_ = std::max(cellSize, std::cbrt(size.prod()/maxCells));
         inverseCellSize_ = 1/cellSize_;
         origin_ = extent.lower;
         nx_ = long(size.x()/cellSize_) + 1;
         ny_ = long(size.y()/cellSize_) + 1;
         nz_ = long(size.z()/cellSize_) + 1;
+        singleCell_ = singleCell;
 
         moved_.clear();
         for (const int item : movedItems_)
@@ -213,6 +237,7 @@ public:
         }
         movedItems_.clear();
         movedCellsOf_.resize(n);
+        movedSinceBuild_.assign(n, 0);
         oversized_.assign(n, 0);
         oversizedItems_.clear();
         stamp_.assign(n, 0);
@@ -223,13 +248,25 @@ public:
             boxes_[item] = withRoundOff(boxes[item]);
         }
 
-        // Counting sort of the items by cell
-        cellStart_.assign(nx_*ny_*nz_ + 1, 0);
+        // Counting sort of the items by cell: the small ones by the cell of
+        // their lower corner, the others over every cell they overlap
+        const long nCells = nx_*ny_*nz_;
+        cellStart_.assign(nCells + 1, 0);
+        smallStart_.assign(singleCell_ ? nCells + 1 : 1, 0);
+        smallCell_.assign(n, -1);
         std::vector<Range>& ranges = ranges_;
         ranges.resize(n);
         for (int item = 0; item < n; ++item)
         {
-            ranges[item] = rangeOf(boxes[item]);
+            const Box& box = boxes_[item];
+            if (singleCell_ && small(box))
+            {
+                const Range r = clamped(rangeOf(box));
+                smallCell_[item] = dense(r.i0, r.j0, r.k0);
+                ++smallStart_[smallCell_[item] + 1];
+                continue;
+            }
+            ranges[item] = rangeOf(box);
             if (count(ranges[item]) > maxCellsPerItem)
             {
                 markOversized(item);
@@ -244,11 +281,22 @@ public:
         {
             cellStart_[c] += cellStart_[c - 1];
         }
+        for (std::size_t c = 1; c < smallStart_.size(); ++c)
+        {
+            smallStart_[c] += smallStart_[c - 1];
+        }
         cellItems_.resize(cellStart_.back());
+        smallEntries_.resize(smallStart_.back());
         std::vector<int>& fill = fill_;
         fill.assign(cellStart_.begin(), cellStart_.end() - 1);
+        std::vector<int> smallFill(smallStart_.begin(), smallStart_.end() - 1);
         for (int item = 0; item < n; ++item)
         {
+            if (smallCell_[item] >= 0)
+            {
+                smallEntries_[smallFill[smallCell_[item]]++] = {boxes_[item], item};
+                continue;
+            }
             if (oversized_[item]) continue;
             forRange(clamped(ranges[item]), [&](long i, long j, long k)
             {
@@ -262,6 +310,7 @@ public:
     //- The item's box changed: register it anew (old entries go stale).
     void move(int item, const Box& box)
     {
+        movedSinceBuild_[item] = 1;
         if (movedCellsOf_[item].empty())
         {
             movedItems_.push_back(item);    // listed once while it has entries
@@ -275,7 +324,7 @@ public:
         }
         movedCellsOf_[item].clear();
         boxes_[item] = withRoundOff(box);
-        const Range r = rangeOf(box);
+        const Range r = rangeOf(boxes_[item]);
         if (count(r) > maxCellsPerItem)
         {
             markOversized(item);
@@ -314,14 +363,38 @@ public:
             for (int item = 0; item < int(stamp_.size()); ++item) once(item);
             return;
         }
-        forRange(clamped(r), [&](long i, long j, long k)
+        if (singleCell_)
         {
-            const long c = dense(i, j, k);
-            for (int s = cellStart_[c]; s < cellStart_[c + 1]; ++s)
+            // A small box that meets this one has its lower corner at most
+            // a cell below this one's lower corner, and not above its upper
+            const Range s = clamped({r.i0 - 1, r.i1, r.j0 - 1, r.j1, r.k0 - 1, r.k1});
+            for (long i = s.i0; i <= s.i1; ++i)
             {
-                once(cellItems_[s]);
+                for (long j = s.j0; j <= s.j1; ++j)
+                {
+                    const int end = smallStart_[dense(i, j, s.k1) + 1];
+                    for (int e = smallStart_[dense(i, j, s.k0)]; e < end; ++e)
+                    {
+                        const Entry& entry = smallEntries_[e];
+                        if (entry.box.meets(box) && !movedSinceBuild_[entry.item])
+                        {
+                            visit(entry.item);
+                        }
+                    }
+                }
             }
-        });
+        }
+        if (!cellItems_.empty())
+        {
+            forRange(clamped(r), [&](long i, long j, long k)
+            {
+                const long c = dense(i, j, k);
+                for (int s = cellStart_[c]; s < cellStart_[c + 1]; ++s)
+                {
+                    once(cellItems_[s]);
+                }
+            });
+        }
         if (!moved_.empty())
         {
             forRange(r, [&](long i, long j, long k)
@@ -334,6 +407,14 @@ public:
             });
         }
         for (const int item : oversizedItems_) once(item);
+    }
+
+private:
+    //- Is the box (as registered) small enough for one cell? With a margin
+    //  of 1 % of the cell for the round-off of the cell indices.
+    bool small(const Box& box) const
+    {
+        return ((box.upper - box.lower).array() <= 0.99*cellSize_).all();
     }
 };
 

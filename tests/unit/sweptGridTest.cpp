@@ -1,0 +1,134 @@
+// The neighbour search: a query visits every item whose box meets its own,
+// each exactly once, whatever the items' sizes (within a cell, over several
+// cells, over more than maxCellsPerItem cells), after items moved, and with
+// either layout (singleCell or not). The expected sets are found by testing
+// every pair of boxes, not with the code under test.
+#include "sweptGrid.hpp"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <random>
+
+using namespace hardSphere;
+
+namespace {
+
+//- A box of the given size at a random place in [0, 1]^3
+Box randomBox(std::mt19937_64& gen, double size)
+{
+    std::uniform_real_distribution<double> place(0, 1);
+    std::uniform_real_distribution<double> shape(0.2, 1);
+    const Vector lower(place(gen), place(gen), place(gen));
+    const Vector extent(size*shape(gen), size*shape(gen), size*shape(gen));
+    Box box;
+    box.include(lower);
+    box.include(Vector(lower + extent));
+    return box;
+}
+
+//- Sizes from much less than a cell to most of the domain: mostly small
+//  (most within a cell), some over a few cells, a few over very many
+double randomSize(std::mt19937_64& gen)
+{
+    std::uniform_real_distribution<double> u(0, 1);
+    const double x = u(gen);
+    return x < 0.8 ? 0.03*u(gen) : x < 0.97 ? 0.2*u(gen) : 0.9*u(gen);
+}
+
+//- Every item visited for the query, with the number of visits
+std::map<int, int> visits(SweptGrid& grid, const Box& query)
+{
+    std::map<int, int> seen;
+    grid.query(query, [&](int item) { ++seen[item]; });
+    return seen;
+}
+
+void expectSameVisits(SweptGrid& grid, const std::vector<Box>& boxes, const Box& query)
+{
+    const std::map<int, int> seen = visits(grid, query);
+    for (int item = 0; item < int(boxes.size()); ++item)
+    {
+        const auto it = seen.find(item);
+        if (boxes[item].meets(query))
+        {
+            ASSERT_TRUE(it != seen.end()) << "item " << item << " missed";
+            EXPECT_EQ(it->second, 1) << "item " << item << " visited more than once";
+        }
+    }
+    // Items beyond the query may be visited only where their boxes, grown
+    // by round-off, meet it: none of these random boxes comes that close
+    for (const auto& [item, count] : seen)
+    {
+        EXPECT_TRUE(boxes[item].meets(query)) << "item " << item << " does not meet";
+    }
+}
+
+class SweptGridLayouts : public ::testing::TestWithParam<bool> {};
+
+TEST_P(SweptGridLayouts, QueriesFindExactlyTheBoxesThatMeetOnce)
+{
+    const bool singleCell = GetParam();
+    std::mt19937_64 gen(7);
+    std::vector<Box> boxes;
+    for (int item = 0; item < 3000; ++item)
+    {
+        boxes.push_back(randomBox(gen, randomSize(gen)));
+    }
+    SweptGrid grid;
+    grid.build(0.02, boxes, singleCell);
+    for (int q = 0; q < 400; ++q)
+    {
+        expectSameVisits(grid, boxes, randomBox(gen, randomSize(gen)));
+    }
+    // Move a third of the items (some twice), some to large boxes
+    std::uniform_int_distribution<int> pick(0, int(boxes.size()) - 1);
+    for (int m = 0; m < 1000; ++m)
+    {
+        const int item = pick(gen);
+        boxes[item] = randomBox(gen, randomSize(gen));
+        grid.move(item, boxes[item]);
+    }
+    for (int q = 0; q < 400; ++q)
+    {
+        expectSameVisits(grid, boxes, randomBox(gen, randomSize(gen)));
+    }
+}
+
+TEST_P(SweptGridLayouts, TouchingBoxesMeet)
+{
+    // Boxes that touch exactly, on a cell boundary and off it: found
+    SweptGrid grid;
+    std::vector<Box> boxes;
+    for (const double x : {0.25, 0.3, 0.5})
+    {
+        Box box;
+        box.include(Vector(x, 0.1, 0.1));
+        box.include(Vector(x + 0.01, 0.11, 0.11));
+        boxes.push_back(box);
+    }
+    Box everything;
+    everything.include(Vector::Zero());
+    everything.include(Vector::Ones());
+    boxes.push_back(everything);   // the extent: cells of 1/16
+    grid.build(0.05, boxes, GetParam());
+    for (int item = 0; item < 3; ++item)
+    {
+        Box query;
+        query.include(Vector(boxes[item].upper.x(), 0.1, 0.1));
+        query.include(Vector(boxes[item].upper.x() + 0.2, 0.2, 0.2));
+        EXPECT_EQ(visits(grid, query).count(item), 1u) << "item " << item;
+        Box below;
+        below.include(Vector(boxes[item].lower.x() - 0.2, 0.0, 0.0));
+        below.include(Vector(boxes[item].lower.x(), 0.1, 0.1));
+        EXPECT_EQ(visits(grid, below).count(item), 1u) << "item " << item;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Layout, SweptGridLayouts, ::testing::Values(false, true),
+    [](const ::testing::TestParamInfo<bool>& info)
+    {
+        return info.param ? std::string("singleCell") : std::string("overlappedCells");
+    });
+
+} // namespace
