@@ -11,8 +11,8 @@
 // built by counting sort, no allocation per item). With singleCell (the
 // bodies' grid), a box no larger than a cell is registered once, in the
 // cell of its lower corner, together with a copy of the box: a query scans
-// the cells from one below its own lower corner, row by row (a row of cells
-// is contiguous), tests the copies in place and needs no mark against
+// the cells from its own lower corner less the largest such box's size,
+// row by row (a row of cells is contiguous), tests the copies in place and needs no mark against
 // visiting an item twice; the items' own arrays are touched only for the
 // few whose box meets. Larger boxes go into every cell they overlap. A box that changes later
 // (a sphere after a collision) is added to a small hash grid; its old dense
@@ -24,6 +24,7 @@
 #include "inputCheck.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <unordered_map>
@@ -93,7 +94,8 @@ private:
     double cellSize_ = 1;
     double inverseCellSize_ = 1;
     Vector origin_ = Vector::Zero();
-    long nx_ = 0, ny_ = 0, nz_ = 0;
+    std::array<int, 3> axis_{0, 1, 2};  //!< see rangeOf
+    long nx_ = 0, ny_ = 0, nz_ = 0;     //!< cells along axis_[0], [1], [2]
 
     // Dense part (CSR): the items in every cell their box overlaps
     std::vector<int> cellStart_;
@@ -111,6 +113,7 @@ private:
     std::vector<int> smallStart_;
     std::vector<Entry> smallEntries_;
     std::vector<int> smallCell_;        //!< build's work array
+    Vector smallReach_ = Vector::Zero();  //!< most size of a small box
     std::vector<char> movedSinceBuild_;     //!< item moved since the build
 
     // Hash part, for boxes that changed after the build
@@ -152,11 +155,32 @@ private:
         return long((x - o)*inverseCellSize_);
     }
 
+    //- The cells a box overlaps, along the grid's axes: axis_[0] the one
+    //  whose cells lie farthest apart in memory, axis_[2] the nearest
     Range rangeOf(const Box& box) const
     {
-        return {index(box.lower.x(), origin_.x()), index(box.upper.x(), origin_.x()),
-                index(box.lower.y(), origin_.y()), index(box.upper.y(), origin_.y()),
-                index(box.lower.z(), origin_.z()), index(box.upper.z(), origin_.z())};
+        const int a = axis_[0], b = axis_[1], c = axis_[2];
+        return {index(box.lower[a], origin_[a]), index(box.upper[a], origin_[a]),
+                index(box.lower[b], origin_[b]), index(box.upper[b], origin_[b]),
+                index(box.lower[c], origin_[c]), index(box.upper[c], origin_[c])};
+    }
+
+    //- With singleCell, the axes in the order the items came in: the
+    //  coordinate that changes most from one item to the next (summed
+    //  over the items) varies fastest in memory, that which changes least
+    //  slowest. Items that came in cell by cell of a structured mesh are
+    //  then held in their own order, and queries made in that order find
+    //  their cells in the caches.
+    void orderAxes(const std::vector<Box>& boxes)
+    {
+        Vector change = Vector::Zero();
+        for (std::size_t item = 1; item < boxes.size(); ++item)
+        {
+            change += (boxes[item].lower - boxes[item - 1].lower).cwiseAbs();
+        }
+        axis_ = {0, 1, 2};
+        std::stable_sort(axis_.begin(), axis_.end(),
+            [&](int a, int b) { return change[a] < change[b]; });
     }
 
     static double count(const Range& r)
@@ -217,18 +241,22 @@ public:
             extent.include(Vector::Zero());
         }
         const Vector size = (extent.upper - extent.lower).cwiseMax(cellSize);
-        // At most ~2 cells per item (4 with singleCell, whose queries scan
-        // a cell more each way): a dilute scene gets cells larger than its
-        // paths (a few candidates per query) instead of a grid mostly empty
-        // and larger than the caches
-        const double maxCells = std::max((singleCell ? 4.0 : 2.0)*n, 4096.0);
+        // At most ~2 cells per item: a dilute scene gets cells larger than
+        // its paths (a few candidates per query) instead of a grid mostly
+        // empty and larger than the caches
+        const double maxCells = std::max(2.0*n, 4096.0);
         cellSize_ = std::max(cellSize, std::cbrt(size.prod()/maxCells));
         inverseCellSize_ = 1/cellSize_;
         origin_ = extent.lower;
-        nx_ = long(size.x()/cellSize_) + 1;
-        ny_ = long(size.y()/cellSize_) + 1;
-        nz_ = long(size.z()/cellSize_) + 1;
         singleCell_ = singleCell;
+        axis_ = {0, 1, 2};
+        if (singleCell_)
+        {
+            orderAxes(boxes);
+        }
+        nx_ = long(size[axis_[0]]/cellSize_) + 1;
+        ny_ = long(size[axis_[1]]/cellSize_) + 1;
+        nz_ = long(size[axis_[2]]/cellSize_) + 1;
 
         moved_.clear();
         for (const int item : movedItems_)
@@ -256,11 +284,13 @@ public:
         smallCell_.assign(n, -1);
         std::vector<Range>& ranges = ranges_;
         ranges.resize(n);
+        smallReach_ = Vector::Zero();
         for (int item = 0; item < n; ++item)
         {
             const Box& box = boxes_[item];
             if (singleCell_ && small(box))
             {
+                smallReach_ = smallReach_.cwiseMax(box.upper - box.lower);
                 const Range r = clamped(rangeOf(box));
                 smallCell_[item] = dense(r.i0, r.j0, r.k0);
                 ++smallStart_[smallCell_[item] + 1];
@@ -277,6 +307,7 @@ public:
                 ++cellStart_[dense(i, j, k) + 1];
             });
         }
+        smallReach_ *= 1.01;        // round-off of the sizes and corners
         for (std::size_t c = 1; c < cellStart_.size(); ++c)
         {
             cellStart_[c] += cellStart_[c - 1];
@@ -366,8 +397,11 @@ public:
         if (singleCell_)
         {
             // A small box that meets this one has its lower corner at most
-            // a cell below this one's lower corner, and not above its upper
-            const Range s = clamped({r.i0 - 1, r.i1, r.j0 - 1, r.j1, r.k0 - 1, r.k1});
+            // the largest small box's size below this one's lower corner,
+            // and not above its upper
+            Box reach = box;
+            reach.lower -= smallReach_;
+            const Range s = clamped(rangeOf(reach));
             for (long i = s.i0; i <= s.i1; ++i)
             {
                 for (long j = s.j0; j <= s.j1; ++j)
@@ -410,11 +444,12 @@ public:
     }
 
 private:
-    //- Is the box (as registered) small enough for one cell? With a margin
-    //  of 1 % of the cell for the round-off of the cell indices.
+    //- Is the box (as registered) small enough to be registered once? A
+    //  query scans the cells from its lower corner less the largest small
+    //  box's size: at most a cell's size.
     bool small(const Box& box) const
     {
-        return ((box.upper - box.lower).array() <= 0.99*cellSize_).all();
+        return ((box.upper - box.lower).array() <= cellSize_).all();
     }
 };
 

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <random>
 
@@ -66,14 +67,19 @@ void expectSameVisits(SweptGrid& grid, const std::vector<Box>& boxes, const Box&
 
 class SweptGridLayouts : public ::testing::TestWithParam<bool> {};
 
-TEST_P(SweptGridLayouts, QueriesFindExactlyTheBoxesThatMeetOnce)
+//- Random boxes, queried, then a third of them moved, queried again; with
+//  the boxes in the order given by the comparison (null: as they came)
+void checkQueries(bool singleCell, bool (*before)(const Box&, const Box&))
 {
-    const bool singleCell = GetParam();
     std::mt19937_64 gen(7);
     std::vector<Box> boxes;
     for (int item = 0; item < 3000; ++item)
     {
         boxes.push_back(randomBox(gen, randomSize(gen)));
+    }
+    if (before)
+    {
+        std::sort(boxes.begin(), boxes.end(), before);
     }
     SweptGrid grid;
     grid.build(0.02, boxes, singleCell);
@@ -93,6 +99,19 @@ TEST_P(SweptGridLayouts, QueriesFindExactlyTheBoxesThatMeetOnce)
     {
         expectSameVisits(grid, boxes, randomBox(gen, randomSize(gen)));
     }
+}
+
+TEST_P(SweptGridLayouts, QueriesFindExactlyTheBoxesThatMeetOnce)
+{
+    checkQueries(GetParam(), nullptr);
+}
+
+TEST_P(SweptGridLayouts, QueriesFindThemWhateverTheOrderOfTheItems)
+{
+    // Sorted by one coordinate, that one changes least from item to item:
+    // with singleCell, the grid's axes are then held in another order
+    checkQueries(GetParam(), [](const Box& a, const Box& b) { return a.lower.z() < b.lower.z(); });
+    checkQueries(GetParam(), [](const Box& a, const Box& b) { return a.lower.y() < b.lower.y(); });
 }
 
 TEST_P(SweptGridLayouts, TouchingBoxesMeet)
