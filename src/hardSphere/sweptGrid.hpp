@@ -12,11 +12,12 @@
 // bodies' grid), a box no larger than a cell is registered once, in the
 // cell of its lower corner, together with a copy of the box: a query scans
 // the cells from its own lower corner less the largest such box's size,
-// row by row (a row of cells is contiguous), tests the copies in place and needs no mark against
-// visiting an item twice; the items' own arrays are touched only for the
-// few whose box meets. Larger boxes go into every cell they overlap. A box that changes later
-// (a sphere after a collision) is added to a small hash grid; its old dense
-// entries stay and are merely visited in vain. An item whose box would cover
+// row by row (a row of cells is contiguous in memory), tests the copies in
+// place and needs no mark against visiting an item twice; the items' own
+// arrays are touched only for the few whose box meets. Larger boxes go
+// into every cell they overlap. A box that changes later (a sphere after a
+// collision) is added to a small hash grid; its old dense entries stay and
+// are skipped or merely visited in vain. An item whose box would cover
 // more than maxCellsPerItem cells goes to an "oversized" list that every
 // query sees: a rare very fast sphere costs O(N) once, never a miss.
 #pragma once
@@ -112,9 +113,9 @@ private:
     bool singleCell_ = false;
     std::vector<int> smallStart_;
     std::vector<Entry> smallEntries_;
-    std::vector<int> smallCell_;        //!< build's work array
-    Vector smallReach_ = Vector::Zero();  //!< most size of a small box
-    std::vector<char> movedSinceBuild_;     //!< item moved since the build
+    std::vector<int> smallCell_;            //!< build's work array
+    Vector smallReach_ = Vector::Zero();    //!< largest small box's size
+    std::vector<char> movedSinceBuild_;     //!< its dense entries stale
 
     // Hash part, for boxes that changed after the build
     std::unordered_map<std::uint64_t, std::vector<int>> moved_;
@@ -402,7 +403,8 @@ public:
             Box reach = box;
             reach.lower -= smallReach_;
             const Range s = clamped(rangeOf(reach));
-            for (long i = s.i0; i <= s.i1; ++i)
+            const bool none = s.i0 > s.i1 || s.j0 > s.j1 || s.k0 > s.k1;
+            for (long i = s.i0; !none && i <= s.i1; ++i)
             {
                 for (long j = s.j0; j <= s.j1; ++j)
                 {

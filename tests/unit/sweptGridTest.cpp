@@ -144,6 +144,37 @@ TEST_P(SweptGridLayouts, TouchingBoxesMeet)
     }
 }
 
+TEST_P(SweptGridLayouts, QueriesBeyondTheGridFindWhatMeetsThem)
+{
+    // Queries wholly or partly beyond the grid's extent, along one axis or
+    // all: only what meets them (here and there nothing)
+    std::mt19937_64 gen(11);
+    std::vector<Box> boxes;
+    for (int item = 0; item < 500; ++item)
+    {
+        boxes.push_back(randomBox(gen, 0.03));
+    }
+    SweptGrid grid;
+    grid.build(0.02, boxes, GetParam());
+    for (int axis = 0; axis < 3; ++axis)
+    {
+        for (const double from : {-3.0, -0.5, 0.5, 3.0})
+        {
+            Box query;
+            query.include(Vector(0.2, 0.2, 0.2));
+            query.include(Vector(0.8, 0.8, 0.8));
+            query.lower[axis] = from;
+            query.upper[axis] = from + 1;
+            expectSameVisits(grid, boxes, query);
+        }
+    }
+    Box below;
+    below.include(Vector(-3, -3, -3));
+    below.include(Vector(-2, -2, -2));
+    expectSameVisits(grid, boxes, below);
+    EXPECT_TRUE(visits(grid, below).empty());
+}
+
 INSTANTIATE_TEST_SUITE_P(Layout, SweptGridLayouts, ::testing::Values(false, true),
     [](const ::testing::TestParamInfo<bool>& info)
     {

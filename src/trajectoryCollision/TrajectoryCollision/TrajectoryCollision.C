@@ -119,8 +119,7 @@ Foam::TrajectoryCollision<CloudType>::parcelBody
 ) const
 {
     using trajectoryCollisionDetail::toEigen;
-    hardSphere::Body b;
-    b.position = toEigen(p.position());
+    hardSphere::Body b;     // position: see parcelBodies
     b.velocity = toEigen(p.U());
     if (settings_.rotation)     // rotation false: spins neither used nor set
     {
@@ -159,6 +158,7 @@ Foam::scalar Foam::TrajectoryCollision<CloudType>::parcelBodies
     // over the cloud; only the parcels the step changes are visited again
     // (through their pointers), to set them.
     bodies.resize(cloud.size());
+    tets_.resize(cloud.size());
     a.setSize(cloud.size());
     local.resize(cloud.size());
     scalar maxKick = 0;
@@ -192,11 +192,50 @@ Foam::scalar Foam::TrajectoryCollision<CloudType>::parcelBodies
           : vector(Zero);
         maxKick = max(maxKick, 0.5*dt*mag(a[n]));
         bodies[n] = parcelBody(p, scale, a[n]);
+        tets_[n] = {p.currentTetIndices(), p.coordinates()};
         ++n;
     }
+    parcelPositions(cloud.mesh(), local, bodies);
 
     reportParcels(minScale, maxScale);
     return maxKick;
+}
+
+
+template<class CloudType>
+void Foam::TrajectoryCollision<CloudType>::parcelPositions
+(
+    const polyMesh& mesh,
+    const std::vector<parcelType*>& local,
+    std::vector<hardSphere::Body>& bodies
+) const
+{
+    using trajectoryCollisionDetail::toEigen;
+
+    // What particle::position() gives, from the tets noted in the pass over
+    // the cloud: in this short loop the mesh reads of one parcel (its tet's
+    // points) need not wait for those of the one before. (The mesh is
+    // static, checkCase; were it moving, the particle's own position.)
+    if (mesh.moving())
+    {
+        for (std::size_t k = 0; k < local.size(); ++k)
+        {
+            bodies[k].position = toEigen(local[k]->position());
+        }
+        return;
+    }
+    const vectorField& centres = mesh.cellCentres();
+    const pointField& points = mesh.points();
+    for (std::size_t k = 0; k < local.size(); ++k)
+    {
+        const tetIndices& tet = tets_[k].first;
+        const triFace tri(tet.faceTriIs(mesh));
+        const barycentricTensor T
+        (
+            centres[tet.cell()], points[tri[0]], points[tri[1]], points[tri[2]]
+        );
+        bodies[k].position = toEigen(T & tets_[k].second);
+    }
 }
 
 

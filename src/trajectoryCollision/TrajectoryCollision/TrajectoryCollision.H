@@ -274,6 +274,10 @@ class TrajectoryCollision
         mutable std::vector<hardSphere::BodyOutcome> outcomes_;
         mutable std::vector<hardSphere::WallImpact> impacts_;
 
+        //- Each parcel's tet and barycentric coordinates, noted by
+        //  parcelBodies for its positions (parcelPositions)
+        mutable std::vector<std::pair<tetIndices, barycentric>> tets_;
+
         //- Extremes of d_p/d of the cloud logged so far
         mutable scalar loggedMinScale_, loggedMaxScale_;
 
@@ -331,6 +335,15 @@ class TrajectoryCollision
             const parcelType& p,
             const scalar scale,
             const vector& a
+        ) const;
+
+        //- The bodies' positions, those of the parcels (local, in the
+        //  bodies' order), from the tets parcelBodies noted
+        void parcelPositions
+        (
+            const polyMesh& mesh,
+            const std::vector<parcelType*>& local,
+            std::vector<hardSphere::Body>& bodies
         ) const;
 
         //- Log the extremes of d_p/d of the cloud (local ones given) when
