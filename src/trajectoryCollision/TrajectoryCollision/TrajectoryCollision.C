@@ -119,7 +119,7 @@ Foam::TrajectoryCollision<CloudType>::parcelBody
 ) const
 {
     using trajectoryCollisionDetail::toEigen;
-    hardSphere::Body b;     // position: see parcelBodies
+    hardSphere::Body b;     // position: parcelPositions
     b.velocity = toEigen(p.U());
     if (settings_.rotation)     // rotation false: spins neither used nor set
     {

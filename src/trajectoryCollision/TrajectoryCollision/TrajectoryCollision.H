@@ -327,9 +327,8 @@ class TrajectoryCollision
             std::vector<parcelType*>& local
         ) const;
 
-        //- The parcel as the core's body (scale: d_p/d; a: its
-        //  acceleration); stops on a parcel whose nParticle is not finite
-        //  and > 0
+        //- The parcel as the core's body but for its position, which
+        //  parcelPositions sets (scale: d_p/d; a: its acceleration)
         hardSphere::Body parcelBody
         (
             const parcelType& p,
