@@ -117,8 +117,10 @@ private:
     Vector smallReach_ = Vector::Zero();    //!< largest small box's size
     std::vector<char> movedSinceBuild_;     //!< its dense entries stale
 
-    // Hash part, for boxes that changed after the build
+    // Hash part, for boxes that changed after the build; a query looks up
+    // only the cells of the dense grid marked as registered there since
     std::unordered_map<std::uint64_t, std::vector<int>> moved_;
+    std::vector<char> movedCell_;
     std::vector<std::vector<std::uint64_t>> movedCellsOf_;
     std::vector<int> movedItems_;     //!< items with hash entries
 
@@ -198,6 +200,12 @@ private:
     }
 
     long dense(long i, long j, long k) const { return (i*ny_ + j)*nz_ + k; }
+
+    //- Is the cell one of the dense grid's?
+    bool inside(long i, long j, long k) const
+    {
+        return i >= 0 && i < nx_ && j >= 0 && j < ny_ && k >= 0 && k < nz_;
+    }
 
     static std::uint64_t key(long i, long j, long k)
     {
@@ -281,6 +289,7 @@ public:
         // their lower corner, the others over every cell they overlap
         const long nCells = nx_*ny_*nz_;
         cellStart_.assign(nCells + 1, 0);
+        movedCell_.assign(nCells, 0);
         smallStart_.assign(singleCell_ ? nCells + 1 : 1, 0);
         smallCell_.assign(n, -1);
         std::vector<Range>& ranges = ranges_;
@@ -367,6 +376,7 @@ public:
             const std::uint64_t c = key(i, j, k);
             moved_[c].push_back(item);
             movedCellsOf_[item].push_back(c);
+            if (inside(i, j, k)) movedCell_[dense(i, j, k)] = 1;
         });
     }
 
@@ -435,6 +445,7 @@ public:
         {
             forRange(r, [&](long i, long j, long k)
             {
+                if (inside(i, j, k) && !movedCell_[dense(i, j, k)]) return;
                 const auto it = moved_.find(key(i, j, k));
                 if (it != moved_.end())
                 {
