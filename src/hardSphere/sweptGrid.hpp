@@ -147,6 +147,7 @@ private:
     // Work arrays of build(), kept to reuse their memory
     std::vector<Range> ranges_;
     std::vector<int> fill_;
+    std::vector<int> smallFill_;
 
     //- Cell index along one axis. Truncation instead of floor (no libm
     //  call): cells -1 and 0 merge, which is safe since insertion and query
@@ -330,7 +331,8 @@ public:
         smallEntries_.resize(smallStart_.back());
         std::vector<int>& fill = fill_;
         fill.assign(cellStart_.begin(), cellStart_.end() - 1);
-        std::vector<int> smallFill(smallStart_.begin(), smallStart_.end() - 1);
+        std::vector<int>& smallFill = smallFill_;
+        smallFill.assign(smallStart_.begin(), smallStart_.end() - 1);
         for (int item = 0; item < n; ++item)
         {
             if (smallCell_[item] >= 0)
