@@ -195,7 +195,7 @@ Foam::scalar Foam::TrajectoryCollision<CloudType>::parcelBodies
         tets_[n] = {p.currentTetIndices(), p.coordinates()};
         ++n;
     }
-    parcelPositions(cloud.mesh(), local, bodies);
+    parcelPositions(cloud.mesh(), bodies);
 
     reportParcels(minScale, maxScale);
     return maxKick;
@@ -206,27 +206,18 @@ template<class CloudType>
 void Foam::TrajectoryCollision<CloudType>::parcelPositions
 (
     const polyMesh& mesh,
-    const std::vector<parcelType*>& local,
     std::vector<hardSphere::Body>& bodies
 ) const
 {
     using trajectoryCollisionDetail::toEigen;
 
-    // What particle::position() gives, from the tets noted in the pass over
-    // the cloud: in this short loop the mesh reads of one parcel (its tet's
-    // points) need not wait for those of the one before. (The mesh is
-    // static, checkCase; were it moving, the particle's own position.)
-    if (mesh.moving())
-    {
-        for (std::size_t k = 0; k < local.size(); ++k)
-        {
-            bodies[k].position = toEigen(local[k]->position());
-        }
-        return;
-    }
+    // What particle::position() gives on a static mesh (checkCase stops
+    // before on one that moved), from the tets noted in the pass over the
+    // cloud: in this short loop the mesh reads of one parcel (its tet's
+    // points) need not wait for those of the one before
     const vectorField& centres = mesh.cellCentres();
     const pointField& points = mesh.points();
-    for (std::size_t k = 0; k < local.size(); ++k)
+    for (std::size_t k = 0; k < bodies.size(); ++k)
     {
         const tetIndices& tet = tets_[k].first;
         const triFace tri(tet.faceTriIs(mesh));

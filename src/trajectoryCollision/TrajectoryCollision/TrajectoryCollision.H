@@ -336,12 +336,11 @@ class TrajectoryCollision
             const vector& a
         ) const;
 
-        //- The bodies' positions, those of the parcels (local, in the
-        //  bodies' order), from the tets parcelBodies noted
+        //- The bodies' positions, those of the parcels, from the tets
+        //  parcelBodies noted (static mesh)
         void parcelPositions
         (
             const polyMesh& mesh,
-            const std::vector<parcelType*>& local,
             std::vector<hardSphere::Body>& bodies
         ) const;
 
