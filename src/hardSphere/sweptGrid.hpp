@@ -26,9 +26,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
-#include <unordered_map>
 #include <vector>
 
 namespace hardSphere {
@@ -104,12 +104,47 @@ private:
 
     // Dense part of the boxes no larger than a cell (singleCell): each
     // item once, in the cell of its box's lower corner, with its box as
-    // registered (grown by round-off)
+    // registered (grown by round-off), relative to the grid's origin in
+    // single precision: 32 bytes an entry, so a query's scan reads half
+    // the memory. An entry meets every query its box meets; where it
+    // meets one in single precision only, the box itself says no.
     struct Entry
     {
-        Box box;
+        float lower[3];
+        float upper[3];
         int item;
+        int unused;
+
+        Entry() = default;
+        Entry(const Box& box, const Vector& origin, int i)
+        :
+            item(i), unused(0)
+        {
+            toSingle(box, origin, lower, upper);
+        }
+
+        //- Does the entry meet the box (lower, upper), in single
+        //  precision? All six tests evaluated: one branch, seldom taken.
+        bool meets(const float* l, const float* u) const
+        {
+            return (lower[0] <= u[0]) & (lower[1] <= u[1]) & (lower[2] <= u[2])
+                 & (l[0] <= upper[0]) & (l[1] <= upper[1]) & (l[2] <= upper[2]);
+        }
     };
+
+    //- A box relative to origin in single precision. Rounding to nearest
+    //  keeps the order (a <= b gives float(a) <= float(b)), and so does
+    //  the clamp to its range, so two boxes that meet still meet in single
+    //  precision.
+    static void toSingle(const Box& box, const Vector& origin, float* lower, float* upper)
+    {
+        constexpr double most = std::numeric_limits<float>::max();
+        for (int a = 0; a < 3; ++a)
+        {
+            lower[a] = float(std::clamp(box.lower[a] - origin[a], -most, most));
+            upper[a] = float(std::clamp(box.upper[a] - origin[a], -most, most));
+        }
+    }
     bool singleCell_ = false;
     std::vector<int> smallStart_;
     std::vector<Entry> smallEntries_;
@@ -118,10 +153,80 @@ private:
     std::vector<char> movedSinceBuild_;     //!< its dense entries stale
 
     // Hash part, for boxes that changed after the build; a query looks up
-    // only the cells of the dense grid marked as registered there since
-    std::unordered_map<std::uint64_t, std::vector<int>> moved_;
+    // only the cells of the dense grid marked as registered there since.
+    // Open addressing over a pool of cell lists kept from build to build:
+    // no allocation once the pool has grown (a step moves thousands of
+    // paths, each over a few cells)
+    class CellLists
+    {
+        static constexpr std::uint64_t free_ = ~std::uint64_t(0);
+        std::vector<std::pair<std::uint64_t, int>> slots_;  //!< key, list
+        std::vector<int> usedSlots_;
+        std::vector<std::vector<int>> lists_;
+        int nLists_ = 0;
+
+        std::size_t slotOf(std::uint64_t key) const
+        {
+            const std::size_t mask = slots_.size() - 1;
+            std::size_t s = (key*0x9E3779B97F4A7C15ULL >> 20) & mask;
+            while (slots_[s].first != key && slots_[s].first != free_)
+            {
+                s = (s + 1) & mask;
+            }
+            return s;
+        }
+
+        void grow()
+        {
+            std::vector<std::pair<std::uint64_t, int>> old(std::max<std::size_t>(64, 2*slots_.size()), {free_, -1});
+            old.swap(slots_);
+            usedSlots_.clear();
+            for (const auto& slot : old)
+            {
+                if (slot.first == free_) continue;
+                const std::size_t s = slotOf(slot.first);
+                slots_[s] = slot;
+                usedSlots_.push_back(s);
+            }
+        }
+
+    public:
+        bool empty() const { return nLists_ == 0; }
+
+        //- No lists (their memory kept)
+        void clear()
+        {
+            for (const int s : usedSlots_) slots_[s] = {free_, -1};
+            usedSlots_.clear();
+            nLists_ = 0;
+        }
+
+        //- The list of a cell (null: none)
+        const std::vector<int>* find(std::uint64_t key) const
+        {
+            if (slots_.empty()) return nullptr;
+            const auto& slot = slots_[slotOf(key)];
+            return slot.first == key ? &lists_[slot.second] : nullptr;
+        }
+
+        //- The index of a cell's list, made when it has none
+        int listOf(std::uint64_t key)
+        {
+            if (2*(usedSlots_.size() + 1) > slots_.size()) grow();
+            const std::size_t s = slotOf(key);
+            if (slots_[s].first == key) return slots_[s].second;
+            if (nLists_ == int(lists_.size())) lists_.emplace_back();
+            lists_[nLists_].clear();
+            slots_[s] = {key, nLists_};
+            usedSlots_.push_back(s);
+            return nLists_++;
+        }
+
+        std::vector<int>& list(int index) { return lists_[index]; }
+    };
+    CellLists moved_;
     std::vector<char> movedCell_;
-    std::vector<std::vector<std::uint64_t>> movedCellsOf_;
+    std::vector<std::vector<int>> movedCellsOf_;  //!< its lists in moved_
     std::vector<int> movedItems_;     //!< items with hash entries
 
     std::vector<char> oversized_;
@@ -337,7 +442,7 @@ public:
         {
             if (smallCell_[item] >= 0)
             {
-                smallEntries_[smallFill[smallCell_[item]]++] = {boxes_[item], item};
+                smallEntries_[smallFill[smallCell_[item]]++] = Entry(boxes_[item], origin_, item);
                 continue;
             }
             if (oversized_[item]) continue;
@@ -358,9 +463,9 @@ public:
         {
             movedItems_.push_back(item);    // listed once while it has entries
         }
-        for (const std::uint64_t c : movedCellsOf_[item])
+        for (const int c : movedCellsOf_[item])
         {
-            auto& list = moved_[c];
+            std::vector<int>& list = moved_.list(c);
             auto it = std::find(list.begin(), list.end(), item);
             *it = list.back();
             list.pop_back();
@@ -375,8 +480,8 @@ public:
         }
         forRange(r, [&](long i, long j, long k)
         {
-            const std::uint64_t c = key(i, j, k);
-            moved_[c].push_back(item);
+            const int c = moved_.listOf(key(i, j, k));
+            moved_.list(c).push_back(item);
             movedCellsOf_[item].push_back(c);
             if (inside(i, j, k)) movedCell_[dense(i, j, k)] = 1;
         });
@@ -416,6 +521,8 @@ public:
             reach.lower -= smallReach_;
             const Range s = clamped(rangeOf(reach));
             const bool none = s.i0 > s.i1 || s.j0 > s.j1 || s.k0 > s.k1;
+            float l[3], u[3];
+            toSingle(box, origin_, l, u);
             for (long i = s.i0; !none && i <= s.i1; ++i)
             {
                 for (long j = s.j0; j <= s.j1; ++j)
@@ -424,7 +531,12 @@ public:
                     for (int e = smallStart_[dense(i, j, s.k0)]; e < end; ++e)
                     {
                         const Entry& entry = smallEntries_[e];
-                        if (entry.box.meets(box) && !movedSinceBuild_[entry.item])
+                        if
+                        (
+                            entry.meets(l, u)
+                         && !movedSinceBuild_[entry.item]
+                         && boxes_[entry.item].meets(box)
+                        )
                         {
                             visit(entry.item);
                         }
@@ -448,10 +560,9 @@ public:
             forRange(r, [&](long i, long j, long k)
             {
                 if (inside(i, j, k) && !movedCell_[dense(i, j, k)]) return;
-                const auto it = moved_.find(key(i, j, k));
-                if (it != moved_.end())
+                if (const std::vector<int>* list = moved_.find(key(i, j, k)))
                 {
-                    for (const int item : it->second) once(item);
+                    for (const int item : *list) once(item);
                 }
             });
         }
