@@ -171,7 +171,7 @@ public:
     //  partners of higher rank (the first pass sees each pair once).
     void operator()(int i, double now, bool pairsAbove)
     {
-        const Box path = scene_.sweptBox(i);
+        const Box& path = scene_.paths[i];
         scene_.queryImages(path, [&](int j, int k)
         {
             if (j != i && (!pairsAbove || scene_.after(j, i)))

@@ -41,6 +41,9 @@ struct StepScene
     std::vector<WallFace> faces;
     mutable SweptGrid faceGrid;   // (queries stamp the items they visit)
     mutable SweptGrid bodyGrid;
+    //- Each body's path as registered in bodyGrid (sweptBox at the build
+    //  or at its last move: a body is predicted only after either)
+    std::vector<Box> paths;
 
     //- Periodic images: shifts[0] is zero, the others every combination
     std::vector<Vector> shifts;
@@ -257,21 +260,21 @@ struct StepScene
     void buildBodyGrid(const std::vector<Body>& bodies)
     {
         extent = Box();
-        std::vector<Box> boxes(states.size());
+        paths.resize(states.size());
         for (int i = 0; i < int(states.size()); ++i)
         {
-            boxes[i] = sweptBox(i);
-            extent.include(boxes[i]);
+            paths[i] = sweptBox(i);
+            extent.include(paths[i]);
         }
-        bodyGrid.build(cellSizeFor(bodies), boxes, true);
+        bodyGrid.build(cellSizeFor(bodies), paths, true);
     }
 
     //- A body's move in the step: the path registered anew in the grid
     void moved(int i)
     {
-        const Box box = sweptBox(i);
-        bodyGrid.move(i, box);
-        extent.include(box);
+        paths[i] = sweptBox(i);
+        bodyGrid.move(i, paths[i]);
+        extent.include(paths[i]);
     }
 
 private:
