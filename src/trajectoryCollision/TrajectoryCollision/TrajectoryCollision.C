@@ -215,12 +215,16 @@ void Foam::TrajectoryCollision<CloudType>::parcelPositions
     // before on one that moved), from the tets noted in the pass over the
     // cloud: in this short loop the mesh reads of one parcel (its tet's
     // points) need not wait for those of the one before
+    if (!tetTriangles_.builtFor(mesh))
+    {
+        tetTriangles_.build(mesh);
+    }
     const vectorField& centres = mesh.cellCentres();
     const pointField& points = mesh.points();
     for (std::size_t k = 0; k < bodies.size(); ++k)
     {
         const tetIndices& tet = tets_[k].first;
-        const triFace tri(tet.faceTriIs(mesh));
+        const triFace tri(tetTriangles_.of(tet));
         const barycentricTensor T
         (
             centres[tet.cell()], points[tri[0]], points[tri[1]], points[tri[2]]

@@ -205,6 +205,7 @@ SourceFiles
 #include "trajectoryReport.H"
 #include "parcelExchange.H"
 #include "trajectoryRestart.H"
+#include "tetTriangles.H"
 #include "stepResolver.hpp"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -277,6 +278,9 @@ class TrajectoryCollision
         //- Each parcel's tet and barycentric coordinates, noted by
         //  parcelBodies for its positions (parcelPositions)
         mutable std::vector<std::pair<tetIndices, barycentric>> tets_;
+
+        //- The mesh's tet triangles, for those positions
+        mutable trajectoryCollisionDetail::tetTriangles tetTriangles_;
 
         //- Extremes of d_p/d of the cloud logged so far
         mutable scalar loggedMinScale_, loggedMaxScale_;
