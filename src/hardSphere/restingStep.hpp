@@ -280,14 +280,20 @@ public:
         stats.restingUnsolved = solution.unsolved;
         stats.energyDissipated += solution.energyDissipated;
         cache_.carry(contacts_, scene_.states, scene_.faces);
+        // (A velocity may change with no contact pressed at the end: by
+        // the round-off of impulses applied and taken back in the sweeps.
+        // Its path changes all the same.)
+        bool changed = false;
         for (BodyState& s : scene_.states)
         {
             if (s.acceleration == Vector::Zero())
             {
+                changed = changed || s.sphere.velocity != s.startVelocity;
                 s.startVelocity = s.sphere.velocity;
             }
             else if (s.sphere.velocity != s.startVelocity + scene_.dt*s.acceleration)
             {
+                changed = true;
                 s.acceleration = Vector::Zero();
                 s.motion = Motion::straight;
                 s.startVelocity = s.sphere.velocity;
@@ -297,7 +303,7 @@ public:
                 s.sphere.velocity = s.startVelocity;
             }
         }
-        return solution.pressed > 0;
+        return changed;
     }
 
 };

@@ -95,10 +95,13 @@ hardSphere::Box haloWidth
     return box;
 }
 
-//- Points, each with its reach, in cells of size at least the largest sum
+//- Points, each with its reach, in cells of a quarter of the largest sum
 //  of two reaches H (a dense grid over their box, the points sorted by
-//  cell): is one within reach of a point x of reach R (|x - y| <= R + its
-//  reach)?
+//  cell; coarser where there would be more cells than points): is one
+//  within reach of a point x of reach R (|x - y| <= R + its reach)? A
+//  query looks at the cells within R and the largest reach of x, and
+//  mostly the parcels not within reach of any look at all of them: cells
+//  of H would hold several times as many points beyond that distance.
 class pointGrid
 {
     hardSphere::Vector lower_;
@@ -135,8 +138,8 @@ public:
             maxReach_ = max(maxReach_, records[4*k + 3]);
         }
         lower_ = box.lower;
-        // Cells of H, coarser where their count would exceed the points'
-        h_ = H > 0 ? H : 1;
+        // Cells of H/4, coarser where their count would exceed the points'
+        h_ = H > 0 ? 0.25*H : 1;
         for (;;)
         {
             const Eigen::Array3d d = ((box.upper - box.lower).array()/h_).floor() + 1;
