@@ -37,13 +37,13 @@ struct BodyState
     double reach() const { return std::max(sphere.radius, wallRadius); }
 };
 
-inline Vector positionAt(const BodyState& s, double t)
+[[gnu::always_inline]] inline Vector positionAt(const BodyState& s, double t)
 {
     const double tau = t - s.time;
     return s.position + tau*(s.sphere.velocity + (0.5*tau)*s.acceleration);
 }
 
-inline Vector velocityAt(const BodyState& s, double t)
+[[gnu::always_inline]] inline Vector velocityAt(const BodyState& s, double t)
 {
     return s.sphere.velocity + (t - s.time)*s.acceleration;
 }
