@@ -1,6 +1,7 @@
 // Cost of the physics core alone: one step of a dilute gas (2% solid
 // fraction, d = 1 mm, ~1 m/s, dt = 1e-4 s) in a walled box, for 1e3..1e5
-// spheres, with the model's switches. Prints microseconds per body-step.
+// spheres, with the model's switches, and at ten times the step (about
+// one diameter per step). Prints microseconds per body-step.
 // Not a test: a benchmark whose figures go to README.
 #include "stepResolver.hpp"
 
@@ -63,13 +64,14 @@ int main()
         }
         std::vector<Body> shuffled = bodies;
         std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937_64(7));
-        struct Variant { const char* name; bool rotation, ordered, walls; int layout; };
-        for (const Variant v : {Variant{"ordered, rotation, walls", true, true, true, 0},
-                                Variant{"rotation false", false, true, true, 0},
-                                Variant{"ordered false", true, false, true, 0},
-                                Variant{"no walls", true, true, false, 0},
-                                Variant{"identities in random order", true, true, true, 1},
-                                Variant{"bodies in random order", true, true, true, 2}})
+        struct Variant { const char* name; bool rotation, ordered, walls; int layout; double dt; };
+        for (const Variant v : {Variant{"ordered, rotation, walls", true, true, true, 0, 1e-4},
+                                Variant{"rotation false", false, true, true, 0, 1e-4},
+                                Variant{"ordered false", true, false, true, 0, 1e-4},
+                                Variant{"no walls", true, true, false, 0, 1e-4},
+                                Variant{"identities in random order", true, true, true, 1, 1e-4},
+                                Variant{"bodies in random order", true, true, true, 2, 1e-4},
+                                Variant{"step of one diameter (dt 1e-3)", true, true, true, 0, 1e-3}})
         {
             StepResolver resolver;
             if (v.walls)
@@ -89,7 +91,7 @@ int main()
             for (int k = 0; k < steps; ++k)
             {
                 const auto t0 = std::chrono::steady_clock::now();
-                total += resolver.resolve(state, 1e-4, s, out);
+                total += resolver.resolve(state, v.dt, s, out);
                 us += std::chrono::duration<double, std::micro>(
                     std::chrono::steady_clock::now() - t0).count();
                 for (int i = 0; i < n; ++i)

@@ -178,7 +178,8 @@ private:
 
         void grow()
         {
-            std::vector<std::pair<std::uint64_t, int>> old(std::max<std::size_t>(64, 2*slots_.size()), {free_, -1});
+            const std::size_t size = std::max<std::size_t>(64, 2*slots_.size());
+            std::vector<std::pair<std::uint64_t, int>> old(size, {free_, -1});
             old.swap(slots_);
             usedSlots_.clear();
             for (const auto& slot : old)
