@@ -34,6 +34,40 @@ void Foam::trajectoryCollisionDetail::tetTriangles::build(const polyMesh& mesh)
     }
     owner_ = &mesh.faceOwner();
     mesh_ = &mesh;
+
+    // The table against OpenFOAM's own faceTriIs, for every tet of the
+    // mesh, once (a release whose tets differ is stopped here, not
+    // answered with parcels somewhere else)
+    const labelList& neighbour = mesh.faceNeighbour();
+    forAll(faces, facei)
+    {
+        const label cells[2] =
+        {
+            mesh.faceOwner()[facei],
+            facei < neighbour.size() ? neighbour[facei] : label(-1)
+        };
+        for (const label celli : cells)
+        {
+            if (celli < 0) continue;
+            for (label t = 1; t < faces[facei].size() - 1; ++t)
+            {
+                const tetIndices tet(celli, facei, t);
+                const triFace mine(of(tet)), theirs(tet.faceTriIs(mesh, false));
+                if (mine[0] != theirs[0] || mine[1] != theirs[1] || mine[2] != theirs[2])
+                {
+                    FatalErrorInFunction
+                        << "trajectory collision model: the table of tet"
+                        << " triangles gives " << mine << " for the tet of"
+                        << " cell " << celli << ", face " << facei
+                        << ", tet point " << t << ", where this OpenFOAM's"
+                        << " tetIndices::faceTriIs gives " << theirs << "."
+                        << nl << "    The parcels' positions would be wrong:"
+                        << " please report this with your OpenFOAM version."
+                        << exit(FatalError);
+                }
+            }
+        }
+    }
 }
 
 

@@ -9,7 +9,9 @@ Description
     Gives what tetIndices::faceTriIs gives (the same points in the same
     order: see of), without its calls to the mesh's accessors and the
     face's own list for every parcel. Built once per mesh (the model stops
-    on a mesh that changes).
+    on a mesh that changes), and checked then against faceTriIs for every
+    tet of the mesh: an OpenFOAM release whose tets differ stops with a
+    fatal error naming the tet.
 
 SourceFiles
     tetTriangles.C
