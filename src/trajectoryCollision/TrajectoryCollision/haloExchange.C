@@ -97,7 +97,7 @@ hardSphere::Box haloWidth
 
 //- Points, each with its reach, in cells of a quarter of the largest sum
 //  of two reaches H (a dense grid over their box, the points sorted by
-//  cell; coarser where there would be more cells than points): is one
+//  cell; coarser where there would be more than four cells a point): is one
 //  within reach of a point x of reach R (|x - y| <= R + its reach)? A
 //  query looks at the cells within R and the largest reach of x, and
 //  mostly the parcels not within reach of any look at all of them: cells
