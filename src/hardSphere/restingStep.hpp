@@ -130,6 +130,61 @@ class RestingStep
         return landing + rules::seriesDuration(impact, e, A, scene_.restingFloor, scene_.dt) <= scene_.dt;
     }
 
+    //- The contacts (in the sweeps' order, body by body by rank) put in
+    //  their networks (joined by pair contacts; a wall contact with its
+    //  body), each network's in that order, the networks in the order of
+    //  their first contact; networkStart_ their ranges, begin_ and end_
+    //  the bodies' contacts anew
+    void inNetworks(int n)
+    {
+        std::vector<int>& root = root_;
+        root.resize(n);
+        for (int i = 0; i < n; ++i) root[i] = i;
+        auto find = [&](int i)
+        {
+            while (root[i] != i) { root[i] = root[root[i]]; i = root[i]; }
+            return i;
+        };
+        for (const RestingContact& c : contacts_)
+        {
+            if (c.wall()) continue;
+            const int a = find(c.body), b = find(c.partner);
+            if (a != b) root[std::max(a, b)] = std::min(a, b);
+        }
+        std::vector<int>& index = networkIndex_;
+        index.assign(n, -1);
+        std::vector<int> network(contacts_.size());
+        int nNetworks = 0;
+        for (std::size_t m = 0; m < contacts_.size(); ++m)
+        {
+            const int r = find(contacts_[m].body);
+            if (index[r] < 0) index[r] = nNetworks++;
+            network[m] = index[r];
+        }
+        networkStart_.assign(nNetworks + 1, 0);
+        for (const int k : network) ++networkStart_[k + 1];
+        for (int k = 0; k < nNetworks; ++k) networkStart_[k + 1] += networkStart_[k];
+        std::vector<int> next(networkStart_.begin(), networkStart_.end() - 1);
+        found_.resize(contacts_.size());
+        for (std::size_t m = 0; m < contacts_.size(); ++m)
+        {
+            found_[next[network[m]]++] = contacts_[m];
+        }
+        contacts_.swap(found_);
+        begin_.assign(n, 0);
+        end_.assign(n, 0);
+        for (int m = int(contacts_.size()) - 1; m >= 0; --m)
+        {
+            begin_[contacts_[m].body] = m;
+        }
+        for (std::size_t m = 0; m < contacts_.size(); ++m)
+        {
+            end_[contacts_[m].body] = m + 1;
+        }
+    }
+
+    std::vector<int> root_, networkIndex_, networkStart_;   //!< (inNetworks)
+
 public:
     explicit RestingStep(StepScene& scene) : scene_(scene) {}
 
@@ -266,19 +321,29 @@ public:
             end_[i] = contacts_.size();
         }
         cache_.warmStart(contacts_, scene_.states, scene_.faces);
-        const RestingSolution solution = solveRestingContacts
-        (
-            contacts_,
-            [this](int i) -> Sphere& { return scene_.states[i].sphere; },
-            scene_.settings->rotation,
-            scene_.restingFloor,
-            scene_.settings->restingSweeps
-        );
-        stats.restingContacts = solution.contacts;
-        stats.restingSweeps = solution.iterations;
-        stats.restingRedone = solution.plain;
-        stats.restingUnsolved = solution.unsolved;
-        stats.energyDissipated += solution.energyDissipated;
+        inNetworks(n);
+        stats.restingContacts = 0;
+        stats.restingSweeps = 0;
+        stats.restingRedone = 0;
+        stats.restingUnsolved = 0;
+        for (std::size_t k = 0; k + 1 < networkStart_.size(); ++k)
+        {
+            found_.assign(contacts_.begin() + networkStart_[k], contacts_.begin() + networkStart_[k + 1]);
+            const RestingSolution solution = solveRestingContacts
+            (
+                found_,
+                [this](int i) -> Sphere& { return scene_.states[i].sphere; },
+                scene_.settings->rotation,
+                scene_.restingFloor,
+                scene_.settings->restingSweeps
+            );
+            std::copy(found_.begin(), found_.end(), contacts_.begin() + networkStart_[k]);
+            stats.restingContacts += solution.contacts;
+            stats.restingSweeps = std::max(stats.restingSweeps, solution.iterations);
+            stats.restingRedone += solution.plain;
+            stats.restingUnsolved += solution.unsolved;
+            stats.energyDissipated += solution.energyDissipated;
+        }
         cache_.carry(contacts_, scene_.states, scene_.faces);
         // (A velocity may change with no contact pressed at the end: by
         // the round-off of impulses applied and taken back in the sweeps.
