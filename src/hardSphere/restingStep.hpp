@@ -171,6 +171,13 @@ class RestingStep
             found_[next[network[m]]++] = contacts_[m];
         }
         contacts_.swap(found_);
+        bodyNetwork_.assign(n, -1);
+        for (const RestingContact& c : contacts_)
+        {
+            const int k = index[find(c.body)];
+            bodyNetwork_[c.body] = k;
+            if (!c.wall()) bodyNetwork_[c.partner] = k;
+        }
         begin_.assign(n, 0);
         end_.assign(n, 0);
         for (int m = int(contacts_.size()) - 1; m >= 0; --m)
@@ -184,6 +191,23 @@ class RestingStep
     }
 
     std::vector<int> root_, networkIndex_, networkStart_;   //!< (inNetworks)
+    std::vector<int> bodyNetwork_;      //!< each body's network, -1: none
+
+    //- Network k's bodies: does it hold a counted one (StepScene::counted:
+    //  a halo's own), an uncounted one (a copy)?
+    std::pair<bool, bool> countedIn(int k) const
+    {
+        bool counted = false, uncounted = false;
+        for (int m = networkStart_[k]; m < networkStart_[k + 1]; ++m)
+        {
+            const RestingContact& c = contacts_[m];
+            for (const int i : {c.body, c.wall() ? c.body : c.partner})
+            {
+                (scene_.counts(i) ? counted : uncounted) = true;
+            }
+        }
+        return {counted, uncounted};
+    }
 
 public:
     explicit RestingStep(StepScene& scene) : scene_(scene) {}
@@ -199,7 +223,15 @@ public:
         begin_.clear();
         end_.clear();
         contacts_.clear();
+        bodyNetwork_.clear();
         if (!on) cache_.clear();
+    }
+
+    //- Body i's resting network in this step (-1: it has no resting
+    //  contact)
+    int networkOf(int i) const
+    {
+        return i < int(bodyNetwork_.size()) ? bodyNetwork_[i] : -1;
     }
 
     //- The pairs (body, partner) of the step's resting contacts
@@ -326,8 +358,12 @@ public:
         stats.restingSweeps = 0;
         stats.restingRedone = 0;
         stats.restingUnsolved = 0;
+        stats.restingAcross = 0;
         for (std::size_t k = 0; k + 1 < networkStart_.size(); ++k)
         {
+            // Counted (a halo's resolver: the networks with an own body;
+            // those with copies too are not known whole here)
+            const std::pair<bool, bool> held = countedIn(k);
             found_.assign(contacts_.begin() + networkStart_[k], contacts_.begin() + networkStart_[k + 1]);
             const RestingSolution solution = solveRestingContacts
             (
@@ -338,6 +374,8 @@ public:
                 scene_.settings->restingSweeps
             );
             std::copy(found_.begin(), found_.end(), contacts_.begin() + networkStart_[k]);
+            if (!held.first) continue;
+            stats.restingAcross += held.second;
             stats.restingContacts += solution.contacts;
             stats.restingSweeps = std::max(stats.restingSweeps, solution.iterations);
             stats.restingRedone += solution.plain;

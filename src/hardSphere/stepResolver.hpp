@@ -293,6 +293,11 @@ public:
     WarmStartCache& carried() { return resting_.carried(); }
     const WarmStartCache& carried() const { return resting_.carried(); }
 
+    //- Body i's resting network in the last step (-1: it had no resting
+    //  contact); those of a halo's own bodies with copies are counted as
+    //  StepStatistics::restingAcross
+    int restingNetworkOf(int i) const { return resting_.networkOf(i); }
+
     //- Is the sphere (centre x, radius r) inside a wall face by more than
     //  tolerance*r?
     bool insideWall(const Vector& x, double r, double tolerance) const

@@ -149,6 +149,8 @@ struct StepStatistics
     int restingSweeps = 0;        //!< most sweeps they needed in a step
     long restingRedone = 0;       //!< solutions the energy guard redid plainly
     long restingUnsolved = 0;     //!< solutions the guard left to the collisions
+    long restingAcross = 0;       //!< networks of counted bodies that hold
+                                  //   uncounted ones (a halo's: own with copies)
     long settled = 0;             //!< bounce series ended within the step
     int maxEventsOfOneBody = 0;
     int largestCluster = 0;       //!< bodies joined by the step's pair
@@ -167,6 +169,7 @@ struct StepStatistics
         restingSweeps = std::max(restingSweeps, s.restingSweeps);
         restingRedone += s.restingRedone;
         restingUnsolved += s.restingUnsolved;
+        restingAcross += s.restingAcross;
         settled += s.settled;
         maxEventsOfOneBody = std::max(maxEventsOfOneBody, s.maxEventsOfOneBody);
         largestCluster = std::max(largestCluster, s.largestCluster);

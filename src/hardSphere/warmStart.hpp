@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <iterator>
 #include <optional>
 #include <unordered_map>
 #include <utility>
@@ -142,6 +143,26 @@ public:
     void load(const std::vector<CarriedContact>& contacts)
     {
         carried_.clear();
+        for (const CarriedContact& c : contacts)
+        {
+            carried_[c.key] = {c.normalImpulse, c.tangentImpulse};
+        }
+    }
+
+    //- Keep only the contacts whose key keep(key) accepts (e.g. those of
+    //  a processor's own bodies)
+    template<class Keep>
+    void keepOnly(const Keep& keep)
+    {
+        for (auto it = carried_.begin(); it != carried_.end(); )
+        {
+            it = keep(it->first) ? std::next(it) : carried_.erase(it);
+        }
+    }
+
+    //- Carry these contacts too (those of the same key replaced)
+    void add(const std::vector<CarriedContact>& contacts)
+    {
         for (const CarriedContact& c : contacts)
         {
             carried_[c.key] = {c.normalImpulse, c.tangentImpulse};

@@ -282,6 +282,29 @@ def bedScene(kind):
     return ps, L
 
 
+def pilesScene():
+    """Under gravity on the floor of a 0.06 x 0.02 x 0.02 m box (12 x 4 x 4
+    cells): four pyramids of 5 touching spheres (2 x 2 on the floor, one in
+    their hollow, settling from the start) at x = 0.12, 0.42, 0.58, 0.88 L,
+    each inside one slab of 'simple' decompositions along x on 2, 3 and 4
+    ranks; and a sphere rolling on the floor
+    (0.3 m/s, rolling spin) from 1.5 R before x = 0.5 L across it (at
+    about 5 ms), resting on the floor, its own network, that changes
+    processor within the run."""
+    L, W = 0.06, 0.02
+    ps = []
+    h = math.sqrt(2) * R
+    for xc in (0.12 * L, 0.42 * L, 0.58 * L, 0.88 * L):
+        for i in (-1, 1):
+            for j in (-1, 1):
+                ps.append(Parcel((xc + i * R, 0.5 * W + j * R, R), (0, 0, 0), d=2 * R))
+        ps.append(Parcel((xc, 0.5 * W, R + h), (0, 0, 0), d=2 * R))
+    for k in range(2):
+        ps.append(Parcel((0.5 * L - 1.5 * R, 0.25 * W, R + 2 * R * k), (0.3, 0, 0),
+                         omega=(0, (1 - 2 * k) * 0.3 / R, 0), d=2 * R))
+    return ps, (L, W, W)
+
+
 def last(states):
     """The parcels at the last written time (its name may end in round-off
     of the summed steps, e.g. 0.060000000000001)."""
@@ -520,6 +543,57 @@ class Decompositions(unittest.TestCase):
         halo, replicated = self.runs("boundary", parcels, deltaT=dt, endTime=3 * dt,
                                      cells=(20, 20, 20))
         self.assertGreater(halo, replicated)
+
+    def test_restingNetworksOnTheirRanks(self):
+        """Resting networks each on one rank are resolved there by the halo
+        (steps with resting contacts, no copy in a network of own parcels),
+        exactly as the replicated step resolves them on the same
+        decomposition: the states of 'parallel replicated' on 2, 3 and 4
+        slabs and at random on 2 ranks, sortInterval 0 and 1 (1e-13). The
+        rolling sphere's network changes rank (its carried contact goes
+        along with a replicated step). Against the serial run 1e-10 only
+        over a short run (80 steps): a decomposed mesh gives the parcels'
+        positions from other tets, a round-off difference, and resting
+        piles amplify it (about tenfold every 2 ms here, in replicated runs
+        as much as with the halo)."""
+        parcels, size = pilesScene()
+        kw = dict(size=size, cells=(12, 4, 4), deltaT=1e-4, endTime=0.008, writeInterval=20,
+                  g=(0, 0, -9.81), forces=["gravity"])
+        coeffs = dict(BedRestart.coeffs)
+        serial = BoxCase(os.path.join(WORK, "Decomp_piles_1"), coeffs=coeffs, **kw).run(parcels)
+        worstSerial, worstReplicated, haloResting, halo, replicated = 0.0, 0.0, 0, 0, 0
+        for n, method, interval in ((2, "simple", 0), (3, "simple", 0), (4, "simple", 0),
+                                    (2, "simple", 1), (2, "random", 0)):
+            runs = {}
+            for parallel in ("halo", "replicated"):
+                case = BoxCase(os.path.join(WORK, "Decomp_piles_%d%s%d_%s" % (n, method, interval, parallel)),
+                               coeffs=dict(coeffs, sortInterval=interval, parallel=parallel), **kw)
+                runs[parallel] = case.run(parcels, nProcs=n, method=method)
+                if parallel == "halo" and method == "simple":
+                    for line in re.findall(r"trajectory: [^\n]*", case.log):
+                        if ", replicated 0," in line:
+                            halo += 1
+                            haloResting += bool(re.search(r", resting [1-9]", line))
+                        else:
+                            replicated += 1
+            self.assertEqual(sorted(runs["halo"]), sorted(serial))
+            for t in serial:
+                d = worstDifference(runs["halo"][t], runs["replicated"][t])
+                self.assertLess(d, 1e-13, "halo against replicated, %d ranks, %s, sortInterval %d, t = %g"
+                                % (n, method, interval, t))
+                worstReplicated = max(worstReplicated, d)
+                d = worstDifference(serial[t], runs["halo"][t])
+                self.assertLess(d, 1e-10, "against serial, %d ranks, %s, sortInterval %d, t = %g"
+                                % (n, method, interval, t))
+                worstSerial = max(worstSerial, d)
+        # the piles rest through the run; the rolling sphere crossed x = L/2
+        for roller in serial[max(serial)][-2:]:
+            self.assertGreater(roller.x[0], 0.5 * size[0] + 0.5 * R)
+        self.assertGreater(halo, 4 * replicated)
+        self.assertGreater(haloResting, 0.9 * halo)
+        print("RESULT restingNetworks against_serial=%g halo_against_replicated=%g halo_steps=%d"
+              " with_resting_contacts=%d replicated_steps=%d"
+              % (worstSerial, worstReplicated, halo, haloResting, replicated))
 
     def test_gasUnderGravity(self):
         parcels, L = Restart().scene()

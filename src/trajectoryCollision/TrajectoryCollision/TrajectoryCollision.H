@@ -206,6 +206,7 @@ SourceFiles
 #include "parcelExchange.H"
 #include "trajectoryRestart.H"
 #include "tetTriangles.H"
+#include "distributedWarmStart.H"
 #include "stepResolver.hpp"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -285,10 +286,15 @@ class TrajectoryCollision
         //- Extremes of d_p/d of the cloud logged so far
         mutable scalar loggedMinScale_, loggedMaxScale_;
 
-        //- Steps left before the halo is tried again: a step with resting
-        //  contacts is resolved replicated, and a bed keeps them, so the
-        //  next steps go replicated at once (the answer is the same)
+        //- Steps left before the halo is tried again: a step with a
+        //  resting network across processors is resolved replicated, and
+        //  a bed keeps it, so the next steps go replicated at once (the
+        //  answer is the same)
         mutable label haloPause_;
+
+        //- Where the carried resting impulses are kept in a decomposed
+        //  run (every processor, or each its own parcels')
+        mutable trajectoryCollisionDetail::distributedWarmStart warmStarts_;
 
         //- Have the other clouds on the mesh been looked for (first step)?
         mutable bool cloudsChecked_;

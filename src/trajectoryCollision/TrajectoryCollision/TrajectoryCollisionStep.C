@@ -145,6 +145,7 @@ Foam::TrajectoryCollision<CloudType>::resolveReplicated
     // Every processor's parcels, in processor order, each processor's in
     // its cloud's order (by cell): near parcels near in memory. The core
     // orders by identity where order matters.
+    warmStarts_.gather(resolver_.carried());
     const label myStart = gatherBodies(bodies_, nMine);
     bodyOf.setSize(nMine);
     forAll(bodyOf, k)
@@ -186,7 +187,7 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
     using namespace trajectoryCollisionDetail;
 
     haloStep h;
-    buildHalo(settings_.periodicShifts, dt, bodies_, h);
+    buildHalo(settings_.periodicShifts, dt, settings_.restingSpeed, bodies_, h);
 
     // The resting impulses carried to the next step, as they were, for a
     // step the check rejects
@@ -200,31 +201,40 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
     bool holds =
         haloHolds(h, bodies_, resolver_.bodiesByIdentity(), log, dt, tainted);
 
-    // Resting contacts are solved together, network by network across
-    // processors only by the replicated step
-    label resting = stats.restingContacts;
+    // Resting contacts are solved network by network: here, those whose
+    // parcels are all own (and were in the previous step, or every
+    // processor holds every carried impulse: distributedWarmStart.H);
+    // networks across processors only by the replicated step
+    label across = stats.restingAcross;
+    label movedIn = !warmStarts_.startsHere(resolver_, bodies_, nMine);
     figures.copies = h.copies;
     figures.copiesMax = h.copies;
     figures.bytesMax = h.bytesSent;
     figures.tainted = tainted;
     {
         exchangeTime timing;
-        reduce(resting, sumOp<label>());
+        reduce(across, sumOp<label>());
+        reduce(movedIn, sumOp<label>());
         reduce(figures.copies, sumOp<label>());
         reduce(figures.copiesMax, maxOp<label>());
         reduce(figures.bytesMax, maxOp<label>());
         reduce(figures.tainted, sumOp<label>());
     }
-    holds = holds && resting == 0;
-    if (resting > 0)
+    figures.restingAcross = across;
+    holds = holds && across == 0 && movedIn == 0;
+    if (across > 0)
     {
-        haloPause_ = 10;
+        haloPause_ = 10;        // a bed across processors stays so a while
     }
 
     if (!holds)
     {
         resolver_.carried() = carried;
         return false;
+    }
+    if (settings_.restingSpeed > 0)
+    {
+        warmStarts_.keepOwn(resolver_.carried(), bodies_, nMine);
     }
     sumOverProcessors(stats);
     bodyOf = identity(nMine);       // the own bodies come first, in order

@@ -53,10 +53,12 @@ inline scalar startPath(const hardSphere::Body& b, const scalar dt)
     return b.velocity.norm()*dt + 0.5*b.acceleration.norm()*sqr(dt);
 }
 
-//- How far a body may travel in the step, as the halo allows
+//- How far a body may travel in the step, as the halo allows (and at
+//  least half the gap a resting contact may close: every resting partner
+//  of a parcel is held with it)
 inline scalar allowance(const hardSphere::Body& b, const scalar dt, const haloStep& h)
 {
-    return haloMargin*max(startPath(b, dt), pathFloor*h.longestPath);
+    return max(haloMargin*max(startPath(b, dt), pathFloor*h.longestPath), h.restingReach);
 }
 
 //- How far from its start a body can touch another within the step, as
@@ -89,7 +91,7 @@ hardSphere::Box haloWidth
         reduce(r, maxOp<scalar>());
         reduce(s, maxOp<scalar>());
     }
-    h.halo = 2*r + 2*haloMargin*s;
+    h.halo = 2*r + 2*max(haloMargin*s, h.restingReach);
     h.reach = haloMargin*s;
     h.longestPath = s;
     return box;
@@ -479,11 +481,13 @@ void Foam::trajectoryCollisionDetail::buildHalo
 (
     const std::vector<hardSphere::Vector>& periodic,
     const scalar dt,
+    const scalar restingSpeed,
     std::vector<hardSphere::Body>& bodies,
     haloStep& h
 )
 {
     const label nMine = bodies.size();
+    h.restingReach = 0.5*restingSpeed*dt;
     const hardSphere::Box myBox = haloWidth(bodies, dt, h);
     label positionBytes = 0;
     const List<labelList> needs =

@@ -12,7 +12,10 @@ Description
     periodic images) is within reach of it: centre to centre no further
     than their two reaches, a parcel's reach being its radius plus its
     allowance, f = 1.5 times its path of the step's start (|U| dt +
-    |a| dt^2/2) or of 0.7 times the longest path, the larger.
+    |a| dt^2/2) or of 0.7 times the longest path, the larger, and at
+    least restingSpeed dt/2: two parcels whose gap a resting contact
+    could close within the step (hardSphere/restingStep.hpp) are within
+    reach, so a processor holds every resting partner of its parcels.
     The relation is symmetric: of two parcels within reach, each is
     copied to the other's processor. The processors' boxes are gathered
     (six scalars a processor); each sends the positions and reaches of
@@ -21,9 +24,9 @@ Description
     one of them. Only positions, parcels, histories and the sped-up
     parcels below travel, and only to the processors that need them.
 
-    The halo width H = 2 r + 2 f s, with r the largest radius and s the
-    longest path of the step's start over all parcels, is the most two
-    reaches add up to. Two parcels not within reach can touch within the
+    The halo width H = 2 r + 2 max(f s, restingSpeed dt/2), with r the
+    largest radius and s the longest path of the step's start over all
+    parcels, is the most two reaches add up to. Two parcels not within reach can touch within the
     step only if one of them went further than its allowance (a
     collision sped it up). The check asks that no parcel went further
     than f s; each processor sends its own parcels that went beyond
@@ -74,17 +77,20 @@ struct haloStep
     scalar halo = 0;         //!< width H: the largest sum of two reaches
     scalar reach = 0;        //!< most travel the check allows, f s
     scalar longestPath = 0;  //!< s, the longest path of the step's start
+    scalar restingReach = 0; //!< half the gap a resting contact may close
     label copies = 0;
     label bytesSent = 0;
 };
 
 //- Build the step's bodies: this processor's own (on entry, all of
 //  bodies), then the copies (the periodic translations of the case
-//  given), exchanging the copies
+//  given; resting contacts approaching slower than restingSpeed),
+//  exchanging the copies
 void buildHalo
 (
     const std::vector<hardSphere::Vector>& periodic,
     const scalar dt,
+    const scalar restingSpeed,
     std::vector<hardSphere::Body>& bodies,
     haloStep& h
 );

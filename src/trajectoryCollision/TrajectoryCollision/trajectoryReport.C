@@ -80,7 +80,8 @@ std::vector<Foam::trajectoryReport::column> Foam::trajectoryReport::columns
         count("settled", s.settled, "settled", G),
         value("exchangeMax", p.exchangeMax, "exchanges max", P, " ms", 1e3),
         value("cpuMeanMin", p.cpuMeanMin, "", N, "", 1),
-        value("cpuMeanMax", p.cpuMeanMax, "", N, "", 1)
+        value("cpuMeanMax", p.cpuMeanMax, "", N, "", 1),
+        count("restingAcross", p.restingAcross, "resting across", P)
     };
 }
 
@@ -183,6 +184,9 @@ void Foam::trajectoryReport::openFile(const std::vector<column>& cols)
         << "# cpuMeanMin, cpuMeanMax: each processor's mean cpu per step in"
         << " this run, over the steps after the first (at the first: its"
         << " cpu), least and most over the processors [s]" << nl
+        << "# restingAcross: resting networks (parcels joined by resting"
+        << " contacts) of a processor's parcels with copies of others', summed:"
+        << " the step then goes replicated" << nl
         << "#";
     for (const column& c : cols)
     {

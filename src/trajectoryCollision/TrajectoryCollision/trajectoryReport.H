@@ -45,6 +45,9 @@ struct parallelFigures
                              //   their histories)
     label tainted = 0;       //!< own parcels the check found tainted
     label facesMax = 0;      //!< most wall faces one processor held
+    label restingAcross = 0; //!< resting networks across processors (own
+                             //   parcels with copies), summed: the halo
+                             //   leaves the step to the replicated one
     scalar cpuMin = 0;       //!< the model's CPU time, least of one processor
     scalar cpuMax = 0;       //!< the model's CPU time, most of one processor
     scalar exchangeMax = 0;  //!< CPU time in the model's exchanges (waiting
