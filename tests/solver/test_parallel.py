@@ -332,8 +332,13 @@ class BedRestart(unittest.TestCase):
     t1, t2, dt = 0.0305, 0.061, 1e-4
 
     def cases(self, kind, n, tag=""):
-        parcels, L = bedScene(kind)
-        kw = dict(size=(L, L, L), cells=(4, 4, 4), deltaT=self.dt, writeInterval=305,
+        if kind == "piles":
+            parcels, size = pilesScene()
+            cells = (12, 4, 4)
+        else:
+            parcels, L = bedScene(kind)
+            size, cells = (L, L, L), (4, 4, 4)
+        kw = dict(size=size, cells=cells, deltaT=self.dt, writeInterval=305,
                   coeffs=self.coeffs, g=(0, 0, -9.81), forces=["gravity"])
         whole = BoxCase(os.path.join(WORK, "BedRestart_%s_whole%d" % (kind, n)), endTime=self.t2, **kw)
         ref = last(whole.run(parcels, nProcs=n))
@@ -362,14 +367,15 @@ class BedRestart(unittest.TestCase):
         # the column still settling at T/2 (8 of its 10 contacts pressed);
         # the pile at rest: 9 on the floor, 16 of its 2 x 2 on the 3 x 3, 4
         # of the top one
-        self.assertGreaterEqual(carried, 8 if kind == "column" else 29)
+        # (piles: 4 x 8 contacts of the pyramids, 2 of the rolling column)
+        self.assertGreaterEqual(carried, {"column": 8, "pile": 29, "piles": 34}[kind])
         worst = worstDifference(ref, restarted)
         self.assertLess(worst, 1e-10, "%s, nProcs %d" % (kind, n))
         print("RESULT bedRestart_%s_np%d carried=%d max_difference=%g" % (kind, n, carried, worst))
-        return ref
+        return ref, parts
 
     def test_column(self):
-        ref = self.check("column", 1)
+        ref, _ = self.check("column", 1)
         # at rest on the floor at T: a column of touching spheres
         for i, p in enumerate(sorted(ref, key=lambda p: p.x[2])):
             self.assertAlmostEqual(p.x[2], R + 2 * R * i, delta=1e-6 * R)
@@ -378,6 +384,15 @@ class BedRestart(unittest.TestCase):
     def test_pile(self):
         self.check("pile", 1)
         self.check("pile", 2)
+
+    def test_pilesOnTheirRanks(self):
+        """The piles of Decompositions.test_restingNetworksOnTheirRanks on 2
+        ranks: their steps go by the halo, each processor keeps (and writes)
+        the carried contacts of its own parcels only."""
+        ref, parts = self.check("piles", 2)
+        steps = re.findall(r"trajectory: [^\n]*", parts.log)
+        halo = [l for l in steps if ", replicated 0," in l and re.search(r", resting [1-9]", l)]
+        self.assertGreater(len(halo), 0.9 * len(steps))
 
     def test_withoutCarriedImpulses(self):
         ref, parts = self.cases("pile", 1, tag="_cold")

@@ -172,3 +172,72 @@ TEST(WarmStart, CarriedImpulsesReadOutAndPutBack)
     }
     EXPECT_GT(differs, 0);
 }
+
+// Resting contacts are solved network by network: a column steps bit for
+// bit as it does alone, beside another column or not (each network has its
+// own sweeps and convergence test), and with its carried impulses kept
+// alone (keepOnly, what a processor keeps of its own parcels').
+TEST(RestingNetworks, EachColumnAsAlone)
+{
+    const auto ids = idsOf(0, 0, 0, 100);
+    Columns both(ids), left(ids);
+    left.bodies.resize(8);
+    for (int step = 0; step < 10; ++step)
+    {
+        both.step();
+        left.step();
+        both.resolver.carried().keepOnly([](const ContactKey& k) { return k.first.index < 100; });
+        const std::vector<Body> first(both.bodies.begin(), both.bodies.begin() + 8);
+        expectSame(first, left.bodies);
+    }
+    EXPECT_EQ(both.resolver.carried().size(), 8u);      // 7 pairs + the floor
+    EXPECT_GE(both.resolver.restingNetworkOf(0), 0);
+    EXPECT_EQ(both.resolver.restingNetworkOf(0), both.resolver.restingNetworkOf(7));
+    EXPECT_NE(both.resolver.restingNetworkOf(0), both.resolver.restingNetworkOf(8));
+    EXPECT_EQ(both.resolver.restingNetworkOf(8), both.resolver.restingNetworkOf(15));
+}
+
+// A halo's resolver (counted: its own bodies): a network of own bodies
+// with copies is counted as across (restingAcross), one of copies only is
+// not counted at all, nor are its contacts.
+TEST(RestingNetworks, OwnWithCopiesAreAcross)
+{
+    const auto ids = idsOf(0, 0, 0, 100);
+    auto stats = [&](std::vector<char> own)
+    {
+        Columns c(ids);
+        c.resolver.observe(&own, nullptr);
+        std::vector<BodyOutcome> out;
+        return c.resolver.resolve(c.bodies, 5e-5, c.s, out);
+    };
+    std::vector<char> all(16, 1), leftOwn(16, 1), split(16, 1);
+    for (int i = 8; i < 16; ++i) leftOwn[i] = 0;
+    split[11] = 0;
+    const StepStatistics a = stats(all), l = stats(leftOwn), s = stats(split);
+    EXPECT_EQ(a.restingAcross, 0);
+    EXPECT_EQ(l.restingAcross, 0);
+    EXPECT_EQ(s.restingAcross, 1);
+    EXPECT_GT(a.restingContacts, 0);
+    EXPECT_EQ(2*l.restingContacts, a.restingContacts);
+    EXPECT_EQ(s.restingContacts, a.restingContacts);
+}
+
+// Carried contacts kept for some keys and added back: the same lookups.
+TEST(WarmStart, KeptAndAddedBack)
+{
+    Columns c(idsOf(0, 0, 0, 100));
+    c.step();
+    const std::vector<CarriedContact> all = c.resolver.carried().entries();
+    WarmStartCache& cache = c.resolver.carried();
+    cache.keepOnly([](const ContactKey& k) { return k.first.index >= 100; });
+    EXPECT_EQ(cache.size(), 8u);
+    cache.add(all);
+    const std::vector<CarriedContact> back = cache.entries();
+    ASSERT_EQ(back.size(), all.size());
+    for (std::size_t k = 0; k < all.size(); ++k)
+    {
+        EXPECT_EQ(back[k].key, all[k].key);
+        EXPECT_EQ(back[k].normalImpulse, all[k].normalImpulse);
+        EXPECT_EQ(back[k].tangentImpulse, all[k].tangentImpulse);
+    }
+}
