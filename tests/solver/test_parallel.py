@@ -282,7 +282,7 @@ def bedScene(kind):
     return ps, L
 
 
-def pilesScene():
+def pilesScene(columnStart=1.5):
     """Under gravity on the floor of a 0.06 x 0.02 x 0.02 m box (12 x 4 x 4
     cells): four pyramids of 5 touching spheres (2 x 2 on the floor, one in
     their hollow, settling from the start) at x = 0.12, 0.42, 0.58, 0.88 L,
@@ -300,7 +300,7 @@ def pilesScene():
                 ps.append(Parcel((xc + i * R, 0.5 * W + j * R, R), (0, 0, 0), d=2 * R))
         ps.append(Parcel((xc, 0.5 * W, R + h), (0, 0, 0), d=2 * R))
     for k in range(2):
-        ps.append(Parcel((0.5 * L - 1.5 * R, 0.25 * W, R + 2 * R * k), (0.3, 0, 0),
+        ps.append(Parcel((0.5 * L - columnStart * R, 0.25 * W, R + 2 * R * k), (0.3, 0, 0),
                          omega=(0, (1 - 2 * k) * 0.3 / R, 0), d=2 * R))
     return ps, (L, W, W)
 
@@ -393,6 +393,41 @@ class BedRestart(unittest.TestCase):
         steps = re.findall(r"trajectory: [^\n]*", parts.log)
         halo = [l for l in steps if ", replicated 0," in l and re.search(r", resting [1-9]", l)]
         self.assertGreater(len(halo), 0.9 * len(steps))
+
+    def test_writtenAsTheParcelsLeave(self):
+        """The rolling column of the piles started 1.45 R before x = L/2:
+        on 2 ranks it crosses to the other rank during the tracking of step
+        49 (at 4.83 ms), after that step's halo resolution, and the case is
+        written at its end and restarted from there. The column's carried
+        impulses are written by the rank that resolved it (not the one it
+        is on at the write): all 35 contacts are read back, and the
+        restart gives the uninterrupted run's states (1e-10)."""
+        parcels, size = pilesScene(columnStart=1.45)
+        t1, t2 = 0.0049, 0.0098
+        kw = dict(size=size, cells=(12, 4, 4), deltaT=self.dt, writeInterval=49,
+                  coeffs=self.coeffs, g=(0, 0, -9.81), forces=["gravity"])
+        whole = BoxCase(os.path.join(WORK, "BedRestart_leaving_whole"), endTime=t2, **kw)
+        wholeStates = whole.run(parcels, nProcs=2)
+        ref = last(wholeStates)
+        parts = BoxCase(os.path.join(WORK, "BedRestart_leaving_parts"), endTime=t1, **kw)
+        before = last(parts.run(parcels, nProcs=2))
+        column = before[-2:]
+        # at the write, both spheres of the column are past the boundary
+        for p in column:
+            self.assertGreater(p.x[0], 0.5 * size[0])
+        line = re.findall(r"trajectory: [^\n]*", parts.log)[-1]
+        self.assertIn(", replicated 0,", line)     # its last step by the halo
+        restarted = last(parts.restart(t2, nProcs=2))
+        # every contact carried: the pyramids' 4 x 8 and the column's 3 (its
+        # pair, and the two floor faces at whose edge it rolls at the write;
+        # the rank it rolled onto does not hold them, and a cold start of
+        # the column would differ by ~1e-11 only, so the count is checked)
+        m = re.search(r"trajectory restart: (\d+) resting contacts carried", parts.log)
+        self.assertIsNotNone(m, "no carried contacts read at the restart")
+        self.assertEqual(int(m.group(1)), 35)
+        worst = worstDifference(ref, restarted)
+        self.assertLess(worst, 1e-10)
+        print("RESULT bedRestart_leaving carried=%s max_difference=%g" % (m.group(1), worst))
 
     def test_withoutCarriedImpulses(self):
         ref, parts = self.cases("pile", 1, tag="_cold")

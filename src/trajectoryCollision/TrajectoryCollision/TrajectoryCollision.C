@@ -78,8 +78,14 @@ void Foam::TrajectoryCollision<CloudType>::keepAcrossRestart(CloudType& owner)
         new trajectoryRestart
         (
             owner.mesh(), owner.name(), resolver_,
-            [&cloud](std::vector<hardSphere::BodyId>& ids)
+            [this, &cloud](std::vector<hardSphere::BodyId>& ids)
             {
+                // Those whose contacts this processor holds alone (after a
+                // halo step), else its parcels at the write
+                if (warmStarts_.keptFor(ids))
+                {
+                    return;
+                }
                 for (const parcelType& p : cloud)
                 {
                     ids.push_back({p.origProc(), p.origId()});

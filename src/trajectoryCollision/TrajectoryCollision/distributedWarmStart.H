@@ -16,7 +16,9 @@ Description
     holds only own parcels (hardSphere::StepStatistics::restingAcross): it
     was then solved whole on this processor, as in the serial step. Its
     processor then keeps only the contacts of its own parcels (keepOwn):
-    memory that shrinks with the processors.
+    memory that shrinks with the processors. It also writes them at a
+    write time, even for a parcel that the step's tracking took to another
+    processor (keptFor).
 
     The next halo step can start such a network from this processor's
     contacts only if every own parcel in it was own here in the previous
@@ -98,6 +100,20 @@ public:
     //- Before a replicated step: every processor's contacts to all (when
     //  they are not all held everywhere already)
     void gather(hardSphere::WarmStartCache& carried);
+
+    //- The parcels whose contacts this processor writes (of which it holds
+    //  the contacts): its own parcels of the last step, when it keeps
+    //  those only (true); false when every processor holds every contact
+    //  (then each writes those of the parcels it holds at the write)
+    bool keptFor(std::vector<hardSphere::BodyId>& ids) const
+    {
+        if (whole_)
+        {
+            return false;
+        }
+        ids = ownBefore_;
+        return true;
+    }
 };
 
 } // End namespace trajectoryCollisionDetail

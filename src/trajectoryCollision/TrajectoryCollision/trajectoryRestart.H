@@ -15,7 +15,9 @@ Description
         <time>/uniform/lagrangian/<cloud>/<cloud>RestingContacts
     (processor<N>/<time>/... in a decomposed case), a dictionary with, for
     each carried contact whose first body is one of this processor's
-    parcels at the write:
+    parcels at the write (decomposed, after a step the halo resolved: of
+    its parcels of that step, whose contacts it holds alone, see
+    distributedWarmStart.H):
         bodies      (origProc origId of the first body, origProc origId of
                     the second (-1 -1 at a wall), the wall face's identity
                     (-1: a pair), the periodic image), one line a contact
@@ -85,7 +87,9 @@ class trajectoryRestart
 {
 public:
 
-    //- This processor's parcels' identities (origProc, origId), at a write
+    //- The identities (origProc, origId) of the parcels whose contacts
+    //  this processor writes (its parcels at the write, or those of the
+    //  last step when it holds theirs only: distributedWarmStart.H)
     typedef std::function<void(std::vector<hardSphere::BodyId>&)>
         localIdentities;
 
@@ -94,7 +98,7 @@ private:
     //- The resolver whose carried impulses are written and read
     hardSphere::StepResolver& resolver_;
 
-    //- This processor's parcels
+    //- The parcels whose contacts this processor writes
     localIdentities local_;
 
     //- The wall faces (identities, centres)
