@@ -62,10 +62,17 @@ Description
     and mu unscaled, and nParticle impacts for the impact and erosion
     fields. nParticle = 1 gives exactly the single-particle results.
 
-    In parallel runs the parcels of all processors are gathered and every
-    processor resolves the same step, so that decomposed runs give the
-    serial answer; each predicts the first contacts of its own parcels (the
-    predictions are exchanged) and applies the outcome to its own parcels.
+    In parallel runs (parallel halo, the default) each processor resolves
+    its own parcels with copies of the other processors' parcels within
+    reach, and checks that every copy followed its owner's history
+    (haloExchange.H); resting networks are solved where they lie wholly on
+    one processor (distributedWarmStart.H). A step the check rejects, or
+    with a resting network across processors, is resolved replicated:
+    the parcels of all processors are gathered and every processor
+    resolves the same step (each predicting the first contacts of a share
+    of them; the predictions are exchanged). Either way decomposed runs
+    give the serial answer, and each processor applies the outcome to its
+    own parcels.
 
     Across steps the model keeps the impulses of the resting contacts
     (warm start), keyed by the parcels' (origProc, origId); they are
