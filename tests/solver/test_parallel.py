@@ -639,7 +639,8 @@ class Decompositions(unittest.TestCase):
         # the piles rest through the run; the rolling sphere crossed x = L/2
         for roller in serial[max(serial)][-2:]:
             self.assertGreater(roller.x[0], 0.5 * size[0] + 0.5 * R)
-        self.assertGreater(halo, 4 * replicated)
+        # the column's crossings too: its contacts go with it
+        self.assertEqual(replicated, 0)
         self.assertGreater(haloResting, 0.9 * halo)
         print("RESULT restingNetworks against_serial=%g halo_against_replicated=%g halo_steps=%d"
               " with_resting_contacts=%d replicated_steps=%d"

@@ -188,6 +188,11 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
 
     haloStep h;
     buildHalo(settings_.periodicShifts, dt, settings_.restingSpeed, bodies_, h);
+    if (settings_.restingSpeed > 0)
+    {
+        // the carried impulses of parcels that came from a neighbour
+        warmStarts_.forward(resolver_.carried(), bodies_, nMine, h.boxes);
+    }
 
     // The resting impulses carried to the next step, as they were, for a
     // step the check rejects
@@ -202,8 +207,9 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
         haloHolds(h, bodies_, resolver_.bodiesByIdentity(), log, dt, tainted);
 
     // Resting contacts are solved network by network: here, those whose
-    // parcels are all own (and were in the previous step, or every
-    // processor holds every carried impulse: distributedWarmStart.H);
+    // parcels are all own (and were in the previous step, or came with
+    // their carried impulses, or every processor holds every one:
+    // distributedWarmStart.H);
     // networks across processors only by the replicated step
     label across = stats.restingAcross;
     label movedIn = !warmStarts_.startsHere(resolver_, bodies_, nMine);
@@ -234,7 +240,7 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
     }
     if (settings_.restingSpeed > 0)
     {
-        warmStarts_.keepOwn(resolver_.carried(), bodies_, nMine);
+        warmStarts_.keepOwn(resolver_.carried(), bodies_, outcomes_, nMine);
     }
     sumOverProcessors(stats);
     bodyOf = identity(nMine);       // the own bodies come first, in order

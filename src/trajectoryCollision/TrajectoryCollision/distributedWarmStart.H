@@ -20,12 +20,15 @@ Description
     write time, even for a parcel that the step's tracking took to another
     processor (keptFor).
 
-    The next halo step can start such a network from this processor's
-    contacts only if every own parcel in it was own here in the previous
-    step (startsHere): a parcel that came from another processor left its
-    contacts there. Otherwise the step goes replicated, and every
-    processor first gets every processor's contacts (gather): the serial
-    warm start, whatever the step before was.
+    A parcel that the tracking takes to another processor leaves its
+    contacts behind: before the next halo step, each processor sends the
+    parcels of its last step that are no longer its own (their identities
+    and contacts) to the processors whose parcels' box holds their end
+    position (forward). The next halo step can start a network from this
+    processor's contacts only if every own parcel in it was own here in
+    the previous step, or arrived so (startsHere). Otherwise the step goes
+    replicated, and every processor first gets every processor's contacts
+    (gather): the serial warm start, whatever the step before was.
 
 SourceFiles
     distributedWarmStart.C
@@ -73,8 +76,13 @@ class distributedWarmStart
     bool whole_ = true;
 
     //- This processor's own parcels of the last step (sorted identities),
-    //  while whole_ is false
+    //  and each one's position at its end, while whole_ is false
     std::vector<hardSphere::BodyId> ownBefore_;
+    std::vector<hardSphere::Vector> endBefore_;
+
+    //- Parcels that arrived from another processor with their contacts
+    //  (forward; sorted identities)
+    std::vector<hardSphere::BodyId> arrived_;
 
 public:
 
@@ -90,11 +98,27 @@ public:
     ) const;
 
     //- After an accepted halo step: keep the contacts of own bodies only
+    //  (outcomes: the bodies' of the step, for their end positions)
     void keepOwn
     (
         hardSphere::WarmStartCache& carried,
         const std::vector<hardSphere::Body>& bodies,
+        const std::vector<hardSphere::BodyOutcome>& outcomes,
         const label nMine
+    );
+
+    //- Before a halo step (boxes: every processor's box of its parcels'
+    //  centres, haloStep::boxes): the parcels of the last step that are
+    //  no longer own (the first nMine of bodies are) go, with their
+    //  contacts, to the processors whose box holds their end position;
+    //  those that came here are noted as arrived. On every processor
+    //  alike (a point-to-point exchange); nothing while whole.
+    void forward
+    (
+        hardSphere::WarmStartCache& carried,
+        const std::vector<hardSphere::Body>& bodies,
+        const label nMine,
+        const std::vector<hardSphere::Box>& boxes
     );
 
     //- Before a replicated step: every processor's contacts to all (when
