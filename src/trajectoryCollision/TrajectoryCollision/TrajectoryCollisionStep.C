@@ -191,7 +191,7 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
     if (settings_.restingSpeed > 0)
     {
         // the carried impulses of parcels that came from a neighbour
-        warmStarts_.forward(resolver_.carried(), bodies_, nMine, h.boxes);
+        warmStarts_.forward(resolver_.carried(), bodies_, nMine, h.boxes, h.halo);
     }
 
     // The resting impulses carried to the next step, as they were, for a
@@ -207,12 +207,12 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
         haloHolds(h, bodies_, resolver_.bodiesByIdentity(), log, dt, tainted);
 
     // Resting contacts are solved network by network: here, those whose
-    // parcels are all own (and were in the previous step, or came with
-    // their carried impulses, or every processor holds every one:
+    // parcels are all own (and whose carried impulses are here: every
+    // processor holds every one, or they came with their parcels,
     // distributedWarmStart.H);
     // networks across processors only by the replicated step
     label across = stats.restingAcross;
-    label movedIn = !warmStarts_.startsHere(resolver_, bodies_, nMine);
+    const bool movedIn = !warmStarts_.complete();     // (on all alike)
     figures.copies = h.copies;
     figures.copiesMax = h.copies;
     figures.bytesMax = h.bytesSent;
@@ -220,14 +220,13 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
     {
         exchangeTime timing;
         reduce(across, sumOp<label>());
-        reduce(movedIn, sumOp<label>());
         reduce(figures.copies, sumOp<label>());
         reduce(figures.copiesMax, maxOp<label>());
         reduce(figures.bytesMax, maxOp<label>());
         reduce(figures.tainted, sumOp<label>());
     }
     figures.restingAcross = across;
-    holds = holds && across == 0 && movedIn == 0;
+    holds = holds && across == 0 && !movedIn;
     if (across > 0)
     {
         haloPause_ = 10;        // a bed across processors stays so a while
@@ -240,7 +239,7 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
     }
     if (settings_.restingSpeed > 0)
     {
-        warmStarts_.keepOwn(resolver_.carried(), bodies_, outcomes_, nMine);
+        warmStarts_.keepOwn(resolver_.carried(), resolver_, bodies_, outcomes_, nMine);
     }
     sumOverProcessors(stats);
     bodyOf = identity(nMine);       // the own bodies come first, in order

@@ -5,6 +5,7 @@
 
 #include "distributedWarmStart.H"
 #include "Pstream.H"
+#include "PstreamReduceOps.H"
 
 #include <algorithm>
 #include <numeric>
@@ -31,83 +32,67 @@ struct packedLeaver
     }
 };
 
-//- Is x in box, grown by a relative margin for the round-off of the
-//  tracked position against the core's end position?
-bool inBox(const hardSphere::Vector& x, const hardSphere::Box& box)
+//- Is x within H of box (a box of no parcels holds none)?
+bool nearBox(const hardSphere::Vector& x, const hardSphere::Box& box, const scalar H)
 {
-    if ((box.upper.array() < box.lower.array()).any()) return false;   // empty
-    hardSphere::Box grown = box;
-    grown.grow(1e-9*(1 + (box.upper - box.lower).norm()));
-    return (x.array() >= grown.lower.array()).all()
-        && (x.array() <= grown.upper.array()).all();
+    if ((box.upper.array() < box.lower.array()).any()) return false;
+    return (x.array() >= box.lower.array() - H).all()
+        && (x.array() <= box.upper.array() + H).all();
+}
+
+bool among(const std::vector<hardSphere::BodyId>& sorted, const hardSphere::BodyId& id)
+{
+    return std::binary_search(sorted.begin(), sorted.end(), id);
+}
+
+//- Does contact c involve one of the (sorted) ids?
+bool involves(const hardSphere::CarriedContact& c, const std::vector<hardSphere::BodyId>& ids)
+{
+    return among(ids, c.key.first) || (!c.key.wall() && among(ids, c.key.second));
 }
 
 } // End anonymous namespace
 
 
-
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-bool Foam::trajectoryCollisionDetail::distributedWarmStart::startsHere
-(
-    const hardSphere::StepResolver& resolver,
-    const std::vector<hardSphere::Body>& bodies,
-    const label nMine
-) const
-{
-    if (whole_)
-    {
-        return true;
-    }
-    for (label k = 0; k < nMine; ++k)
-    {
-        const hardSphere::BodyId& id = bodies[k].id;
-        if
-        (
-            resolver.restingNetworkOf(k) >= 0
-         && !std::binary_search(ownBefore_.begin(), ownBefore_.end(), id)
-         && !std::binary_search(arrived_.begin(), arrived_.end(), id)
-        )
-        {
-            return false;
-        }
-    }
-    return true;
-}
-
 
 void Foam::trajectoryCollisionDetail::distributedWarmStart::keepOwn
 (
     hardSphere::WarmStartCache& carried,
+    const hardSphere::StepResolver& resolver,
     const std::vector<hardSphere::Body>& bodies,
     const std::vector<hardSphere::BodyOutcome>& outcomes,
     const label nMine
 )
 {
-    std::vector<label> order(nMine);
-    std::iota(order.begin(), order.end(), label(0));
-    std::sort
-    (
-        order.begin(), order.end(),
-        [&](label a, label b) { return bodies[a].id < bodies[b].id; }
-    );
-    ownBefore_.resize(nMine);
-    endBefore_.resize(nMine);
+    std::vector<label> inNetworks;
     for (label k = 0; k < nMine; ++k)
     {
-        const label i = order[k];
-        ownBefore_[k] = bodies[i].id;
-        endBefore_[k] = bodies[i].position + outcomes[i].displacement;
+        if (resolver.restingNetworkOf(k) >= 0)
+        {
+            inNetworks.push_back(k);
+        }
     }
-    arrived_.clear();
+    std::sort
+    (
+        inNetworks.begin(), inNetworks.end(),
+        [&](label a, label b) { return bodies[a].id < bodies[b].id; }
+    );
+    resting_.resize(inNetworks.size());
+    end_.resize(inNetworks.size());
+    for (label m = 0; m < label(inNetworks.size()); ++m)
+    {
+        const label k = inNetworks[m];
+        resting_[m] = bodies[k].id;
+        end_[m] = bodies[k].position + outcomes[k].displacement;
+    }
     whole_ = false;
-    const auto own = [this](const hardSphere::BodyId& id)
+    complete_ = true;
+    // (the step's contacts are those of its networks: of own parcels, or
+    // of copies only)
+    carried.keepOnly([this](const hardSphere::ContactKey& key)
     {
-        return std::binary_search(ownBefore_.begin(), ownBefore_.end(), id);
-    };
-    carried.keepOnly([&](const hardSphere::ContactKey& key)
-    {
-        return own(key.first) || (!key.wall() && own(key.second));
+        return among(resting_, key.first) || (!key.wall() && among(resting_, key.second));
     });
 }
 
@@ -117,123 +102,108 @@ void Foam::trajectoryCollisionDetail::distributedWarmStart::forward
     hardSphere::WarmStartCache& carried,
     const std::vector<hardSphere::Body>& bodies,
     const label nMine,
-    const std::vector<hardSphere::Box>& boxes
+    const std::vector<hardSphere::Box>& boxes,
+    const scalar H
 )
 {
     if (whole_)
     {
         return;
     }
-    // The parcels of the last step no longer own here, and their contacts
-    std::vector<hardSphere::BodyId> own(nMine);
-    for (label k = 0; k < nMine; ++k)
+    // The resting parcels of the last step that are no longer own here
+    std::vector<char> present(resting_.size(), 0);
+    if (!resting_.empty())
     {
-        own[k] = bodies[k].id;
-    }
-    std::sort(own.begin(), own.end());
-    std::vector<label> left;
-    for (label k = 0; k < label(ownBefore_.size()); ++k)
-    {
-        if (!std::binary_search(own.begin(), own.end(), ownBefore_[k]))
+        for (label k = 0; k < nMine; ++k)
         {
-            left.push_back(k);
-        }
-    }
-    std::vector<hardSphere::CarriedContact> theirContacts;
-    if (!left.empty())
-    {
-        for (const hardSphere::CarriedContact& c : carried.entries())
-        {
-            const auto gone = [&](const hardSphere::BodyId& id)
+            const auto at =
+                std::lower_bound(resting_.begin(), resting_.end(), bodies[k].id);
+            if (at != resting_.end() && *at == bodies[k].id)
             {
-                return id.valid()
-                    && !std::binary_search(own.begin(), own.end(), id)
-                    && std::binary_search(ownBefore_.begin(), ownBefore_.end(), id);
-            };
-            if (gone(c.key.first) || (!c.key.wall() && gone(c.key.second)))
-            {
-                theirContacts.push_back(c);
+                present[at - resting_.begin()] = 1;
             }
         }
+    }
+    std::vector<label> left;
+    for (label m = 0; m < label(present.size()); ++m)
+    {
+        if (!present[m]) left.push_back(m);
     }
 
-    // Each to the processors whose box holds its end position
+    // Each, with its contacts, to the processors whose box (grown by H)
+    // holds its end position
     const label nProcs = Pstream::nProcs();
-    List<DynamicList<label>> leaversTo(nProcs);
-    for (const label k : left)
-    {
-        for (label q = 0; q < nProcs; ++q)
-        {
-            if (q != Pstream::myProcNo() && inBox(endBefore_[k], boxes[q]))
-            {
-                leaversTo[q].append(k);
-            }
-        }
-    }
     List<packedRecords> idsTo(nProcs), contactsTo(nProcs);
-    forAll(leaversTo, q)
+    std::vector<hardSphere::CarriedContact> all;
+    if (!left.empty())
     {
-        const DynamicList<label>& ks = leaversTo[q];
-        setSize<packedLeaver>(idsTo[q], ks.size());
-        std::vector<hardSphere::BodyId> sent(ks.size());
-        forAll(ks, m)
+        all = carried.entries();
+    }
+    for (label q = 0; q < nProcs; ++q)
+    {
+        if (q == Pstream::myProcNo()) continue;
+        std::vector<hardSphere::BodyId> sent;
+        for (const label m : left)
         {
-            sent[m] = ownBefore_[ks[m]];
-            pack(packedLeaver{sent[m]}, idsTo[q], m);
+            if (nearBox(end_[m], boxes[q], H)) sent.push_back(resting_[m]);
         }
-        std::vector<hardSphere::CarriedContact> mine;
-        for (const hardSphere::CarriedContact& c : theirContacts)
+        setSize<packedLeaver>(idsTo[q], sent.size());
+        for (label i = 0; i < label(sent.size()); ++i)
         {
-            if
-            (
-                std::binary_search(sent.begin(), sent.end(), c.key.first)
-             || (!c.key.wall() && std::binary_search(sent.begin(), sent.end(), c.key.second))
-            )
-            {
-                mine.push_back(c);
-            }
+            pack(packedLeaver{sent[i]}, idsTo[q], i);
         }
-        setSize<packedCarried>(contactsTo[q], mine.size());
-        for (label m = 0; m < label(mine.size()); ++m)
+        std::vector<hardSphere::CarriedContact> theirs;
+        for (const hardSphere::CarriedContact& c : all)
         {
-            pack(packedCarried{mine[m]}, contactsTo[q], m);
+            if (involves(c, sent)) theirs.push_back(c);
+        }
+        setSize<packedCarried>(contactsTo[q], theirs.size());
+        for (label i = 0; i < label(theirs.size()); ++i)
+        {
+            pack(packedCarried{theirs[i]}, contactsTo[q], i);
         }
     }
     label bytes = 0;
     const List<packedRecords> ids = exchangeRecords(idsTo, bytes);
     const List<packedRecords> contacts = exchangeRecords(contactsTo, bytes);
 
-    // Those own here now arrived with all their contacts
-    std::vector<hardSphere::CarriedContact> arriving;
+    // Those own here now are taken, with their contacts
+    std::vector<hardSphere::BodyId> offered;
     forAll(ids, q)
     {
-        for (label m = 0; m < nRecords<packedLeaver>(ids[q]); ++m)
+        for (label i = 0; i < nRecords<packedLeaver>(ids[q]); ++i)
         {
-            const hardSphere::BodyId id = unpack<packedLeaver>(ids[q], m).id;
-            if (std::binary_search(own.begin(), own.end(), id))
-            {
-                arrived_.push_back(id);
-            }
-        }
-        for (label m = 0; m < nRecords<packedCarried>(contacts[q]); ++m)
-        {
-            arriving.push_back(unpack<packedCarried>(contacts[q], m).contact);
+            offered.push_back(unpack<packedLeaver>(ids[q], i).id);
         }
     }
-    std::sort(arrived_.begin(), arrived_.end());
-    const auto arrivedHere = [this](const hardSphere::BodyId& id)
+    std::sort(offered.begin(), offered.end());
+    std::vector<hardSphere::BodyId> taken;
+    if (!offered.empty())
     {
-        return std::binary_search(arrived_.begin(), arrived_.end(), id);
-    };
-    std::vector<hardSphere::CarriedContact> kept;
-    for (const hardSphere::CarriedContact& c : arriving)
-    {
-        if (arrivedHere(c.key.first) || (!c.key.wall() && arrivedHere(c.key.second)))
+        for (label k = 0; k < nMine; ++k)
         {
-            kept.push_back(c);
+            if (among(offered, bodies[k].id)) taken.push_back(bodies[k].id);
         }
     }
-    carried.add(kept);
+    std::sort(taken.begin(), taken.end());
+    std::vector<hardSphere::CarriedContact> arriving;
+    forAll(contacts, q)
+    {
+        for (label i = 0; i < nRecords<packedCarried>(contacts[q]); ++i)
+        {
+            const hardSphere::CarriedContact c = unpack<packedCarried>(contacts[q], i).contact;
+            if (involves(c, taken)) arriving.push_back(c);
+        }
+    }
+    carried.add(arriving);
+
+    // Every leaver taken once (else the step goes replicated)
+    labelList counts({label(left.size()), label(taken.size())});
+    {
+        exchangeTime timing;
+        reduce(counts, sumOp<labelList>());
+    }
+    complete_ = counts[0] == counts[1];
 }
 
 
@@ -247,9 +217,9 @@ void Foam::trajectoryCollisionDetail::distributedWarmStart::gather
         return;
     }
     whole_ = true;
-    ownBefore_ = std::vector<hardSphere::BodyId>();
-    endBefore_ = std::vector<hardSphere::Vector>();
-    arrived_.clear();
+    complete_ = true;
+    resting_ = std::vector<hardSphere::BodyId>();
+    end_ = std::vector<hardSphere::Vector>();
 
     exchangeTime timing;
     const std::vector<hardSphere::CarriedContact> mine = carried.entries();

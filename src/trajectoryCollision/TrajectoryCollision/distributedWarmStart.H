@@ -20,15 +20,19 @@ Description
     write time, even for a parcel that the step's tracking took to another
     processor (keptFor).
 
-    A parcel that the tracking takes to another processor leaves its
-    contacts behind: before the next halo step, each processor sends the
-    parcels of its last step that are no longer its own (their identities
-    and contacts) to the processors whose parcels' box holds their end
-    position (forward). The next halo step can start a network from this
-    processor's contacts only if every own parcel in it was own here in
-    the previous step, or arrived so (startsHere). Otherwise the step goes
-    replicated, and every processor first gets every processor's contacts
-    (gather): the serial warm start, whatever the step before was.
+    The contacts of a step are those of its resting networks' parcels,
+    and only those parcels can carry any into the next. A parcel of them
+    that the tracking takes to another processor leaves its contacts
+    behind: before the next halo step, each processor sends those of its
+    resting parcels that are no longer its own (identities and contacts)
+    to the processors whose parcels' box, grown by the halo width, holds
+    their end position (forward), and each processor takes those that are
+    its own now. Each leaver must be taken once: when one is not (sent
+    where it is not, or gone from the cloud), the next step goes
+    replicated (complete), and every processor first gets every
+    processor's contacts (gather): the serial warm start, whatever the
+    step before was. The work is a pass over the own parcels with a
+    search among the resting ones, and nothing without resting contacts.
 
 SourceFiles
     distributedWarmStart.C
@@ -75,50 +79,50 @@ class distributedWarmStart
     //- Does every processor hold every carried contact?
     bool whole_ = true;
 
-    //- This processor's own parcels of the last step (sorted identities),
-    //  and each one's position at its end, while whole_ is false
-    std::vector<hardSphere::BodyId> ownBefore_;
-    std::vector<hardSphere::Vector> endBefore_;
+    //- Have the contacts of every parcel gone where it is (forward)?
+    bool complete_ = true;
 
-    //- Parcels that arrived from another processor with their contacts
-    //  (forward; sorted identities)
-    std::vector<hardSphere::BodyId> arrived_;
+    //- This processor's own parcels in resting networks in the last step
+    //  (sorted identities), and each one's position at its end, while
+    //  whole_ is false
+    std::vector<hardSphere::BodyId> resting_;
+    std::vector<hardSphere::Vector> end_;
 
 public:
 
-    //- Can the last step's resting networks of own bodies (the first nMine
-    //  of bodies; their networks from resolver) have started from this
-    //  processor's carried contacts? (Every processor holds every one, or
-    //  each such own body was own here in the previous step.)
-    bool startsHere
-    (
-        const hardSphere::StepResolver& resolver,
-        const std::vector<hardSphere::Body>& bodies,
-        const label nMine
-    ) const;
+    //- Can the halo step's resting networks have started from the carried
+    //  contacts held here? (Every processor holds every one, or every
+    //  parcel's contacts went where it is; the same on every processor.)
+    bool complete() const
+    {
+        return whole_ || complete_;
+    }
 
     //- After an accepted halo step: keep the contacts of own bodies only
-    //  (outcomes: the bodies' of the step, for their end positions)
+    //  (the first nMine of bodies, their resting networks from resolver,
+    //  outcomes: the step's, for their end positions)
     void keepOwn
     (
         hardSphere::WarmStartCache& carried,
+        const hardSphere::StepResolver& resolver,
         const std::vector<hardSphere::Body>& bodies,
         const std::vector<hardSphere::BodyOutcome>& outcomes,
         const label nMine
     );
 
     //- Before a halo step (boxes: every processor's box of its parcels'
-    //  centres, haloStep::boxes): the parcels of the last step that are
-    //  no longer own (the first nMine of bodies are) go, with their
-    //  contacts, to the processors whose box holds their end position;
-    //  those that came here are noted as arrived. On every processor
-    //  alike (a point-to-point exchange); nothing while whole.
+    //  centres, H: the halo width, haloStep): the resting parcels of the
+    //  last step that are no longer own (the first nMine of bodies are)
+    //  go, with their contacts, to the processors whose box grown by H
+    //  holds their end position; each takes those own there. On every
+    //  processor alike (point to point, and a sum); nothing while whole.
     void forward
     (
         hardSphere::WarmStartCache& carried,
         const std::vector<hardSphere::Body>& bodies,
         const label nMine,
-        const std::vector<hardSphere::Box>& boxes
+        const std::vector<hardSphere::Box>& boxes,
+        const scalar H
     );
 
     //- Before a replicated step: every processor's contacts to all (when
@@ -126,16 +130,17 @@ public:
     void gather(hardSphere::WarmStartCache& carried);
 
     //- The parcels whose contacts this processor writes (of which it holds
-    //  the contacts): its own parcels of the last step, when it keeps
-    //  those only (true); false when every processor holds every contact
-    //  (then each writes those of the parcels it holds at the write)
+    //  the contacts): its own resting parcels of the last step, when it
+    //  keeps those only (true); false when every processor holds every
+    //  contact (then each writes those of the parcels it holds at the
+    //  write)
     bool keptFor(std::vector<hardSphere::BodyId>& ids) const
     {
         if (whole_)
         {
             return false;
         }
-        ids = ownBefore_;
+        ids = resting_;
         return true;
     }
 };
