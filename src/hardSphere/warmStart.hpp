@@ -139,6 +139,16 @@ public:
         return out;
     }
 
+    //- Visit every carried contact (in no particular order)
+    template<class Visit>
+    void forEach(Visit&& visit) const
+    {
+        for (const auto& kv : carried_)
+        {
+            visit(CarriedContact{kv.first, kv.second.normalImpulse, kv.second.tangentImpulse});
+        }
+    }
+
     //- Carry these contacts instead (e.g. read back at a restart)
     void load(const std::vector<CarriedContact>& contacts)
     {

@@ -134,10 +134,23 @@ void Foam::trajectoryCollisionDetail::distributedWarmStart::forward
     // holds its end position
     const label nProcs = Pstream::nProcs();
     List<packedRecords> idsTo(nProcs), contactsTo(nProcs);
+    // (the leavers' contacts, in the order of their keys: the same
+    // records whatever the hash table's order)
+    std::vector<hardSphere::BodyId> leavers;
+    for (const label m : left) leavers.push_back(resting_[m]);
     std::vector<hardSphere::CarriedContact> all;
     if (!left.empty())
     {
-        all = carried.entries();
+        carried.forEach([&](const hardSphere::CarriedContact& c)
+        {
+            if (involves(c, leavers)) all.push_back(c);
+        });
+        std::sort
+        (
+            all.begin(), all.end(),
+            [](const hardSphere::CarriedContact& a, const hardSphere::CarriedContact& b)
+            { return a.key < b.key; }
+        );
     }
     for (label q = 0; q < nProcs; ++q)
     {
