@@ -212,7 +212,7 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
     // distributedWarmStart.H);
     // networks across processors only by the replicated step
     label across = stats.restingAcross;
-    const bool movedIn = !warmStarts_.complete();     // (on all alike)
+    const bool impulsesElsewhere = !warmStarts_.complete();  // (all alike)
     figures.copies = h.copies;
     figures.copiesMax = h.copies;
     figures.bytesMax = h.bytesSent;
@@ -226,7 +226,7 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
         reduce(figures.tainted, sumOp<label>());
     }
     figures.restingAcross = across;
-    holds = holds && across == 0 && !movedIn;
+    holds = holds && across == 0 && !impulsesElsewhere;
     if (across > 0)
     {
         haloPause_ = 10;        // a bed across processors stays so a while

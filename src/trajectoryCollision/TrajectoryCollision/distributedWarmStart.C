@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "distributedWarmStart.H"
+#include "haloExchange.H"
 #include "Pstream.H"
 #include "PstreamReduceOps.H"
 
@@ -31,14 +32,6 @@ struct packedLeaver
         v(r.id.index);
     }
 };
-
-//- Is x within H of box (a box of no parcels holds none)?
-bool nearBox(const hardSphere::Vector& x, const hardSphere::Box& box, const scalar H)
-{
-    if ((box.upper.array() < box.lower.array()).any()) return false;
-    return (x.array() >= box.lower.array() - H).all()
-        && (x.array() <= box.upper.array() + H).all();
-}
 
 bool among(const std::vector<hardSphere::BodyId>& sorted, const hardSphere::BodyId& id)
 {
@@ -131,49 +124,55 @@ void Foam::trajectoryCollisionDetail::distributedWarmStart::forward
     }
 
     // Each, with its contacts, to the processors whose box (grown by H)
-    // holds its end position
+    // holds its end position (the leavers' contacts in the order of their
+    // keys: the same records whatever the hash table's order)
     const label nProcs = Pstream::nProcs();
     List<packedRecords> idsTo(nProcs), contactsTo(nProcs);
-    // (the leavers' contacts, in the order of their keys: the same
-    // records whatever the hash table's order)
-    std::vector<hardSphere::BodyId> leavers;
-    for (const label m : left) leavers.push_back(resting_[m]);
-    std::vector<hardSphere::CarriedContact> all;
     if (!left.empty())
     {
+        std::vector<hardSphere::BodyId> leavers;
+        for (const label m : left) leavers.push_back(resting_[m]);
+        std::vector<hardSphere::CarriedContact> theirs;
         carried.forEach([&](const hardSphere::CarriedContact& c)
         {
-            if (involves(c, leavers)) all.push_back(c);
+            if (involves(c, leavers)) theirs.push_back(c);
         });
         std::sort
         (
-            all.begin(), all.end(),
+            theirs.begin(), theirs.end(),
             [](const hardSphere::CarriedContact& a, const hardSphere::CarriedContact& b)
             { return a.key < b.key; }
         );
-    }
-    for (label q = 0; q < nProcs; ++q)
-    {
-        if (q == Pstream::myProcNo()) continue;
-        std::vector<hardSphere::BodyId> sent;
+        List<std::vector<hardSphere::BodyId>> sentTo(nProcs);
         for (const label m : left)
         {
-            if (nearBox(end_[m], boxes[q], H)) sent.push_back(resting_[m]);
+            for (label q = 0; q < nProcs; ++q)
+            {
+                if (q != Pstream::myProcNo() && nearBox(end_[m], boxes[q], H))
+                {
+                    sentTo[q].push_back(resting_[m]);   // (in order)
+                }
+            }
         }
-        setSize<packedLeaver>(idsTo[q], sent.size());
-        for (label i = 0; i < label(sent.size()); ++i)
+        forAll(sentTo, q)
         {
-            pack(packedLeaver{sent[i]}, idsTo[q], i);
-        }
-        std::vector<hardSphere::CarriedContact> theirs;
-        for (const hardSphere::CarriedContact& c : all)
-        {
-            if (involves(c, sent)) theirs.push_back(c);
-        }
-        setSize<packedCarried>(contactsTo[q], theirs.size());
-        for (label i = 0; i < label(theirs.size()); ++i)
-        {
-            pack(packedCarried{theirs[i]}, contactsTo[q], i);
+            const std::vector<hardSphere::BodyId>& sent = sentTo[q];
+            if (sent.empty()) continue;
+            setSize<packedLeaver>(idsTo[q], sent.size());
+            for (label i = 0; i < label(sent.size()); ++i)
+            {
+                pack(packedLeaver{sent[i]}, idsTo[q], i);
+            }
+            std::vector<hardSphere::CarriedContact> toQ;
+            for (const hardSphere::CarriedContact& c : theirs)
+            {
+                if (involves(c, sent)) toQ.push_back(c);
+            }
+            setSize<packedCarried>(contactsTo[q], toQ.size());
+            for (label i = 0; i < label(toQ.size()); ++i)
+            {
+                pack(packedCarried{toQ[i]}, contactsTo[q], i);
+            }
         }
     }
     label bytes = 0;

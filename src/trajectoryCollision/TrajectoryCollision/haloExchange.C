@@ -204,13 +204,6 @@ inline void appendPoint
     records.append(reach);
 }
 
-//- Is x within H of the box [lo, hi] along every axis?
-bool nearBox(const hardSphere::Vector& x, const hardSphere::Box& box, const scalar H)
-{
-    return (x.array() >= box.lower.array() - H).all()
-        && (x.array() <= box.upper.array() + H).all();
-}
-
 //- The processors whose box is within H of an image of mine (box), with
 //  those images' shifts, and my parcels within H of each one's box (by
 //  any of those images), found in one pass. (A processor's work grows

@@ -82,6 +82,14 @@ struct haloStep
     label bytesSent = 0;
 };
 
+//- Is x within H of box along every axis? (An empty box, of no parcels,
+//  has lower above upper at the largest scalar: nothing is near it.)
+inline bool nearBox(const hardSphere::Vector& x, const hardSphere::Box& box, const scalar H)
+{
+    return (x.array() >= box.lower.array() - H).all()
+        && (x.array() <= box.upper.array() + H).all();
+}
+
 //- Build the step's bodies: this processor's own (on entry, all of
 //  bodies), then the copies (the periodic translations of the case
 //  given; resting contacts approaching slower than restingSpeed),
