@@ -123,6 +123,17 @@ void Foam::trajectoryCollisionDetail::distributedWarmStart::forward
         if (!present[m]) left.push_back(m);
     }
 
+    label anyLeft = left.size();
+    {
+        exchangeTime timing;
+        reduce(anyLeft, sumOp<label>());
+    }
+    if (anyLeft == 0)
+    {
+        complete_ = true;
+        return;     // (no exchange: the common step)
+    }
+
     // Each, with its contacts, to the processors whose box (grown by H)
     // holds its end position (the leavers' contacts in the order of their
     // keys: the same records whatever the hash table's order)
@@ -210,12 +221,12 @@ void Foam::trajectoryCollisionDetail::distributedWarmStart::forward
     carried.add(arriving);
 
     // Every leaver taken once (else the step goes replicated)
-    labelList counts({label(left.size()), label(taken.size())});
+    label nTaken = taken.size();
     {
         exchangeTime timing;
-        reduce(counts, sumOp<labelList>());
+        reduce(nTaken, sumOp<label>());
     }
-    complete_ = counts[0] == counts[1];
+    complete_ = nTaken == anyLeft;
 }
 
 
