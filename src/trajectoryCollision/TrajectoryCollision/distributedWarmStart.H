@@ -32,7 +32,9 @@ Description
     replicated (complete), and every processor first gets every
     processor's contacts (gather): the serial warm start, whatever the
     step before was. The work is a pass over the own parcels with a
-    search among the resting ones, and nothing without resting contacts.
+    search among the resting ones (nothing without resting contacts), a
+    sum, and the exchange only in a step where a resting parcel left a
+    processor.
 
 SourceFiles
     distributedWarmStart.C
