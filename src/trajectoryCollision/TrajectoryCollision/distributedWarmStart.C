@@ -9,7 +9,6 @@
 #include "PstreamReduceOps.H"
 
 #include <algorithm>
-#include <numeric>
 
 // * * * * * * * * * * * * * * * * Local helpers  * * * * * * * * * * * * * //
 
@@ -38,10 +37,15 @@ bool among(const std::vector<hardSphere::BodyId>& sorted, const hardSphere::Body
     return std::binary_search(sorted.begin(), sorted.end(), id);
 }
 
-//- Does contact c involve one of the (sorted) ids?
+//- Does the contact of key involve one of the (sorted) ids?
+bool involves(const hardSphere::ContactKey& key, const std::vector<hardSphere::BodyId>& ids)
+{
+    return among(ids, key.first) || (!key.wall() && among(ids, key.second));
+}
+
 bool involves(const hardSphere::CarriedContact& c, const std::vector<hardSphere::BodyId>& ids)
 {
-    return among(ids, c.key.first) || (!c.key.wall() && among(ids, c.key.second));
+    return involves(c.key, ids);
 }
 
 } // End anonymous namespace
@@ -85,7 +89,7 @@ void Foam::trajectoryCollisionDetail::distributedWarmStart::keepOwn
     // of copies only)
     carried.keepOnly([this](const hardSphere::ContactKey& key)
     {
-        return among(resting_, key.first) || (!key.wall() && among(resting_, key.second));
+        return involves(key, resting_);
     });
 }
 
