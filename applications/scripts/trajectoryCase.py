@@ -379,12 +379,13 @@ cloudFunctions {{}}
         return self.states()
 
     # -- parallel ----------------------------------------------------------
-    def decompose(self, nProcs, method="simple"):
+    def decompose(self, nProcs, method="simple", latestTime=False):
         """decomposePar into nProcs slabs along x (simple), blocks
         (hierarchical: nProcs split over y and z), every cell to a rank at
         random (random: the manual method with a random cell list, every
         parcel near a processor boundary), or scotch (when OpenFOAM has it;
-        Debian's v1912 has not)."""
+        Debian's v1912 has not). latestTime: the latest written time only
+        (default: the start time)."""
         coeffs = ""
         if method == "simple":
             coeffs = "coeffs { n (%d 1 1); }" % nProcs
@@ -405,7 +406,8 @@ cloudFunctions {{}}
         foam_file(os.path.join(self.path, "system/decomposeParDict"), "dictionary",
                   "decomposeParDict",
                   "\nnumberOfSubdomains %d;\nmethod %s;\n%s\n" % (nProcs, method, coeffs))
-        self._run(["decomposePar", "-force"], "decomposePar")
+        self._run(["decomposePar", "-force"] + (["-latestTime"] if latestTime else []),
+                  "decomposePar")
 
     def solveParallel(self, nProcs, method="simple", reconstruct=True):
         self.decompose(nProcs, method)

@@ -347,8 +347,9 @@ class BedRestart(unittest.TestCase):
         parts.run(parcels, nProcs=n)
         return ref, parts
 
-    def carriedFiles(self, case, n):
-        t = time_name(case.path if n == 1 else os.path.join(case.path, "processor0"), self.t1)
+    def carriedFiles(self, case, n, t1=None):
+        t = time_name(case.path if n == 1 else os.path.join(case.path, "processor0"),
+                      self.t1 if t1 is None else t1)
         if n == 1:
             return [os.path.join(case.path, t, "uniform/lagrangian/kinematicCloud/kinematicCloudRestingContacts")]
         return [os.path.join(case.path, "processor%d" % k, t,
@@ -428,6 +429,57 @@ class BedRestart(unittest.TestCase):
         worst = worstDifference(ref, restarted)
         self.assertLess(worst, 1e-10)
         print("RESULT bedRestart_leaving carried=%s max_difference=%g" % (m.group(1), worst))
+
+    def test_serialTimeOnRanks(self):
+        """The piles written by a serial run at step 49 (the pyramids still
+        settling), that time decomposed (decomposePar gives every processor
+        the time's file of 35 contacts) and restarted on 2 and 3 slabs for
+        49 steps. Before the first step the contacts go to the processors
+        of their parcels through directories (trajectoryRestart.H): each
+        holds its own parcels' only (at most 19 of 35: the two pyramids of
+        a half, 8 contacts each, and the rolling column's 3; the previous
+        load gathered all 35 on every processor), every step goes by the
+        halo, and the states are the uninterrupted serial run's (1e-10;
+        measured 1.6e-11 and 2.7e-11: the decomposed mesh's round-off of
+        the positions, see Decompositions.test_restingNetworksOnTheirRanks).
+        Restarted without the contacts, the difference is above 1e-10
+        (measured 2.2e-6): the test sees them."""
+        parcels, size = pilesScene()
+        t1, t2 = 0.0049, 0.0098
+        kw = dict(size=size, cells=(12, 4, 4), deltaT=self.dt, writeInterval=49,
+                  coeffs=self.coeffs, g=(0, 0, -9.81), forces=["gravity"])
+        whole = BoxCase(os.path.join(WORK, "BedRestart_serialTime_whole"), endTime=t2, **kw)
+        ref = last(whole.run(parcels))
+        for n, cold in ((2, False), (3, False), (2, True)):
+            parts = BoxCase(os.path.join(WORK, "BedRestart_serialTime_np%d%s" % (n, "_cold" * cold)),
+                            endTime=t1, **kw)
+            parts.run(parcels)
+            if cold:
+                for f in self.carriedFiles(parts, 1, t1):
+                    os.remove(f)
+            parts.decompose(n, latestTime=True)
+            for f in self.carriedFiles(parts, n, t1):
+                self.assertEqual(os.path.isfile(f), not cold, f)
+            restarted = last(parts.restart(t2, nProcs=n))
+            worst = worstDifference(ref, restarted)
+            steps = re.findall(r"trajectory: [^\n]*", parts.log)
+            self.assertEqual(len(steps), 49)
+            if cold:
+                self.assertNotIn("trajectory restart:", parts.log)
+                self.assertGreater(worst, 1e-10)
+                print("RESULT bedRestart_serialTime_cold max_difference=%g" % worst)
+                continue
+            m = re.search(r"trajectory restart: (\d+) resting contacts carried from \S+ "
+                          r"\(at most (\d+) held by one processor\)", parts.log)
+            self.assertIsNotNone(m, "no carried contacts read at the restart")
+            carried, most = int(m.group(1)), int(m.group(2))
+            self.assertEqual(carried, 35)
+            self.assertLessEqual(most, {2: 19, 3: 19}[n])
+            halo = [l for l in steps if ", replicated 0," in l]
+            self.assertEqual(len(halo), len(steps))
+            self.assertLess(worst, 1e-10, "nProcs %d" % n)
+            print("RESULT bedRestart_serialTime_np%d carried=%d most_held=%d max_difference=%g"
+                  % (n, carried, most, worst))
 
     def test_withoutCarriedImpulses(self):
         ref, parts = self.cases("pile", 1, tag="_cold")

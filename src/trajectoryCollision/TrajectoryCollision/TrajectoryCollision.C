@@ -94,7 +94,8 @@ void Foam::TrajectoryCollision<CloudType>::keepAcrossRestart(CloudType& owner)
             wallFaces_
         )
     );
-    restart_->load();
+    // (loaded at the first step, when the cloud holds its parcels:
+    // TrajectoryCollisionStep.C)
 }
 
 

@@ -262,7 +262,7 @@ class TrajectoryCollision
 
         //- The resting impulses written with each time and read back at a
         //  restart (when resting contacts can be on)
-        autoPtr<trajectoryRestart> restart_;
+        mutable autoPtr<trajectoryRestart> restart_;
 
         //- Is the gravity force active (the paths are parabolas, and the
         //  model applies gravity through f)?

@@ -353,6 +353,13 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
     scalar maxKick = parcelBodies(cloud, dt, bodies_, a, local);
     const label nMine = local.size();
 
+    // A restart's carried contacts, to the processors of their parcels
+    if (restart_.valid() && !restart_->loaded())
+    {
+        restart_->load(bodies_, nMine);
+        warmStarts_.restarted(resolver_.carried(), bodies_, nMine);
+    }
+
     // Resting contacts: by default those approaching slower than what
     // gravity (with buoyancy) adds in two steps, 2 |a| dt
     if (coeffs_.automaticRestingSpeed)

@@ -18,20 +18,6 @@ namespace
 using namespace Foam;
 using namespace Foam::trajectoryCollisionDetail;
 
-//- A parcel that left a processor, as it travels: its identity (its
-//  contacts travel beside it as packedCarried)
-struct packedLeaver
-{
-    hardSphere::BodyId id;
-
-    template<class Record, class Visitor>
-    static void visit(Record& r, Visitor& v)
-    {
-        v(r.id.origin);
-        v(r.id.index);
-    }
-};
-
 bool among(const std::vector<hardSphere::BodyId>& sorted, const hardSphere::BodyId& id)
 {
     return std::binary_search(sorted.begin(), sorted.end(), id);
@@ -173,10 +159,10 @@ void Foam::trajectoryCollisionDetail::distributedWarmStart::forward
         {
             const std::vector<hardSphere::BodyId>& sent = sentTo[q];
             if (sent.empty()) continue;
-            setSize<packedLeaver>(idsTo[q], sent.size());
+            setSize<packedIdentity>(idsTo[q], sent.size());
             for (label i = 0; i < label(sent.size()); ++i)
             {
-                pack(packedLeaver{sent[i]}, idsTo[q], i);
+                pack(packedIdentity{sent[i]}, idsTo[q], i);
             }
             std::vector<hardSphere::CarriedContact> toQ;
             for (const hardSphere::CarriedContact& c : theirs)
@@ -198,9 +184,9 @@ void Foam::trajectoryCollisionDetail::distributedWarmStart::forward
     std::vector<hardSphere::BodyId> offered;
     forAll(ids, q)
     {
-        for (label i = 0; i < nRecords<packedLeaver>(ids[q]); ++i)
+        for (label i = 0; i < nRecords<packedIdentity>(ids[q]); ++i)
         {
-            offered.push_back(unpack<packedLeaver>(ids[q], i).id);
+            offered.push_back(unpack<packedIdentity>(ids[q], i).id);
         }
     }
     std::sort(offered.begin(), offered.end());
@@ -231,6 +217,46 @@ void Foam::trajectoryCollisionDetail::distributedWarmStart::forward
         reduce(nTaken, sumOp<label>());
     }
     complete_ = nTaken == anyLeft;
+}
+
+
+void Foam::trajectoryCollisionDetail::distributedWarmStart::restarted
+(
+    const hardSphere::WarmStartCache& carried,
+    const std::vector<hardSphere::Body>& bodies,
+    const label nMine
+)
+{
+    if (!Pstream::parRun())
+    {
+        return;     // (serially, the one processor holds every contact)
+    }
+    std::vector<hardSphere::BodyId> involved;
+    carried.forEach([&involved](const hardSphere::CarriedContact& c)
+    {
+        involved.push_back(c.key.first);
+        if (!c.key.wall()) involved.push_back(c.key.second);
+    });
+    std::sort(involved.begin(), involved.end());
+    std::vector<label> inContacts;
+    for (label k = 0; k < nMine; ++k)
+    {
+        if (among(involved, bodies[k].id)) inContacts.push_back(k);
+    }
+    std::sort
+    (
+        inContacts.begin(), inContacts.end(),
+        [&](label a, label b) { return bodies[a].id < bodies[b].id; }
+    );
+    resting_.resize(inContacts.size());
+    end_.resize(inContacts.size());
+    for (label m = 0; m < label(inContacts.size()); ++m)
+    {
+        resting_[m] = bodies[inContacts[m]].id;
+        end_[m] = bodies[inContacts[m]].position;
+    }
+    whole_ = false;
+    complete_ = true;
 }
 
 

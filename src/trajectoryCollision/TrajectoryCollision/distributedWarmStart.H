@@ -10,8 +10,9 @@ Description
     kept in a decomposed run.
 
     A replicated step leaves every processor with every carried contact
-    (each resolves the whole step), as does the start of a run or a
-    restart. A step the halo resolved (haloExchange.H) is accepted with
+    (each resolves the whole step), as does the start of a run. A restart
+    leaves each with those of its own parcels (restarted), as after an
+    accepted halo step. A step the halo resolved (haloExchange.H) is accepted with
     resting contacts only when each resting network with an own parcel
     holds only own parcels (hardSphere::StepStatistics::restingAcross): it
     was then solved whole on this processor, as in the serial step. Its
@@ -125,6 +126,16 @@ public:
         const label nMine,
         const std::vector<hardSphere::Box>& boxes,
         const scalar H
+    );
+
+    //- After a restart's load (trajectoryRestart.H), which leaves each
+    //  processor with the contacts of its own parcels (the first nMine of
+    //  bodies) only: those parcels are its resting ones
+    void restarted
+    (
+        const hardSphere::WarmStartCache& carried,
+        const std::vector<hardSphere::Body>& bodies,
+        const label nMine
     );
 
     //- Before a replicated step: every processor's contacts to all (when

@@ -63,6 +63,22 @@ struct packedParcel
 };
 
 
+//- A parcel's identity, as it travels (origProc and origId as labels): a
+//  resting parcel that left a processor (distributedWarmStart.H), a parcel
+//  registered with its directory at a restart (trajectoryRestart.H)
+struct packedIdentity
+{
+    hardSphere::BodyId id;
+
+    template<class Record, class Visitor>
+    static void visit(Record& r, Visitor& v)
+    {
+        v(r.id.origin);
+        v(r.id.index);
+    }
+};
+
+
 //- A first prediction of the step (the core's event), as it travels
 struct packedEvent
 {

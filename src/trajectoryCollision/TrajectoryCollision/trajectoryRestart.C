@@ -9,8 +9,10 @@
 #include "vectorList.H"
 #include "FixedList.H"
 #include "Pstream.H"
+#include "PstreamReduceOps.H"
 
 #include <algorithm>
+#include <cstring>
 #include <map>
 #include <tuple>
 
@@ -27,7 +29,7 @@ namespace Foam
 namespace
 {
     using namespace Foam;
-    using trajectoryCollisionDetail::packedContact;
+    using namespace Foam::trajectoryCollisionDetail;
 
     typedef std::tuple<scalar, scalar, scalar> centreKey;
 
@@ -36,33 +38,161 @@ namespace
         return centreKey(c.x(), c.y(), c.z());
     }
 
-    //- The identity of contact r's wall face if it is one of own (this
-    //  processor's faces, identities start on): by its identity when the
-    //  face of that identity has its centre, else by its centre (byCentre
-    //  built when first needed); -1 when not found
-    label findFace
-    (
-        const packedContact& r,
-        const std::vector<hardSphere::WallFace>& own,
-        const label start,
-        std::map<centreKey, label>& byCentre
-    )
+    //- The processor that collects what concerns a parcel (a directory:
+    //  the same on every processor, whatever the decomposition)
+    label directoryOf(const hardSphere::BodyId& id)
     {
-        const centreKey c(r.faceCentre.x(), r.faceCentre.y(), r.faceCentre.z());
-        const label local = r.face - start;
-        if (local >= 0 && local < label(own.size()) && keyOf(own[local].centre) == c)
+        typedef hardSphere::ContactKeyHash h;
+        return label
+        (
+            h::mix(h::mix(0, std::uint64_t(id.origin)), std::uint64_t(id.index))
+          % std::uint64_t(Pstream::nProcs())
+        );
+    }
+
+    //- The processor that collects what concerns a wall face's centre
+    label directoryOf(const centreKey& c)
+    {
+        typedef hardSphere::ContactKeyHash h;
+        std::uint64_t hash = 0;
+        for (const scalar x : {std::get<0>(c), std::get<1>(c), std::get<2>(c)})
         {
-            return r.face;
-        }
-        if (byCentre.empty())
-        {
-            for (const hardSphere::WallFace& f : own)
+            std::uint64_t bits = 0;
+            if (x != 0)     // (-0 and 0 are the same centre)
             {
-                byCentre.emplace(keyOf(f.centre), label(f.id));
+                std::memcpy(&bits, &x, sizeof bits);
+            }
+            hash = h::mix(hash, bits);
+        }
+        return label(hash % std::uint64_t(Pstream::nProcs()));
+    }
+
+    //- A wall face as it travels to the directory of its centre
+    struct packedFace
+    {
+        label id;
+        vector centre;
+
+        template<class Record, class Visitor>
+        static void visit(Record& r, Visitor& v)
+        {
+            v(r.id); v(r.centre);
+        }
+    };
+
+    //- A contact as it travels to the directory of one of its parcels
+    //  (role 0: its first, 1: its second)
+    struct routedContact
+    {
+        packedContact contact;
+        label role;
+
+        template<class Record, class Visitor>
+        static void visit(Record& r, Visitor& v)
+        {
+            packedContact::visit(r.contact, v);
+            v(r.role);
+        }
+    };
+
+    hardSphere::ContactKey keyOf(const packedContact& r)
+    {
+        hardSphere::ContactKey k;
+        k.first = {r.firstProc, r.firstId};
+        k.second = {r.secondProc, r.secondId};
+        k.face = r.face;
+        k.image = int(r.image);
+        return k;
+    }
+
+    //- Each processor's records to[q] sent to processor q (this
+    //  processor's own kept); what each processor sent here, by sender
+    template<class Record>
+    List<std::vector<Record>> route(const List<std::vector<Record>>& to)
+    {
+        const label me = Pstream::myProcNo();
+        List<packedRecords> packed(to.size());
+        forAll(to, q)
+        {
+            if (q == me) continue;
+            setSize<Record>(packed[q], to[q].size());
+            for (label i = 0; i < label(to[q].size()); ++i)
+            {
+                pack(to[q][i], packed[q], i);
             }
         }
-        const auto found = byCentre.find(c);
-        return found == byCentre.end() ? -1 : found->second;
+        label bytes = 0;
+        const List<packedRecords> got = exchangeRecords(packed, bytes);
+        List<std::vector<Record>> from(to.size());
+        from[me] = to[me];
+        forAll(got, q)
+        {
+            for (label i = 0; i < nRecords<Record>(got[q]); ++i)
+            {
+                from[q].push_back(unpack<Record>(got[q], i));
+            }
+        }
+        return from;
+    }
+
+    template<class Record>
+    std::vector<Record> flattened(const List<std::vector<Record>>& lists)
+    {
+        std::vector<Record> all;
+        for (const std::vector<Record>& l : lists)
+        {
+            all.insert(all.end(), l.begin(), l.end());
+        }
+        return all;
+    }
+
+    //- The wall contacts (each on the directory of its face's centre) with
+    //  their faces' identities on this mesh: the face of the contact's
+    //  identity if it has the contact's centre, else the lowest of those
+    //  with that centre (another decomposition numbers the faces
+    //  otherwise); dropped when no face has it
+    std::vector<packedContact> locatedWalls
+    (
+        const std::vector<packedContact>& walls,
+        const std::vector<hardSphere::WallFace>& own,
+        label& dropped
+    )
+    {
+        List<std::vector<packedContact>> contactsTo(Pstream::nProcs());
+        for (const packedContact& r : walls)
+        {
+            contactsTo[directoryOf(keyOf(toEigen(r.faceCentre)))].push_back(r);
+        }
+        List<std::vector<packedFace>> facesTo(Pstream::nProcs());
+        for (const hardSphere::WallFace& f : own)
+        {
+            facesTo[directoryOf(keyOf(f.centre))].push_back
+            (
+                {label(f.id), toFoam(f.centre)}
+            );
+        }
+        std::map<centreKey, std::vector<label>> byCentre;
+        for (const packedFace& f : flattened(route(facesTo)))
+        {
+            byCentre[keyOf(toEigen(f.centre))].push_back(f.id);
+        }
+        std::vector<packedContact> located;
+        for (packedContact r : flattened(route(contactsTo)))
+        {
+            const auto found = byCentre.find(keyOf(toEigen(r.faceCentre)));
+            if (found == byCentre.end())
+            {
+                ++dropped;
+                continue;
+            }
+            const std::vector<label>& ids = found->second;
+            if (std::find(ids.begin(), ids.end(), r.face) == ids.end())
+            {
+                r.face = *std::min_element(ids.begin(), ids.end());
+            }
+            located.push_back(r);
+        }
+        return located;
     }
 }
 
@@ -104,64 +234,138 @@ Foam::trajectoryRestart::trajectoryRestart
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::trajectoryRestart::load()
+void Foam::trajectoryRestart::load
+(
+    const std::vector<hardSphere::Body>& bodies,
+    const label nOwn
+)
 {
     using namespace trajectoryCollisionDetail;
 
-    List<packedRecords> all(Pstream::nProcs());
-    all[Pstream::myProcNo()] = read_;
-    allGather(all);
+    loaded_ = true;
+    const label nProcs = Pstream::nProcs();
+
+    // The contacts read here, the wall contacts' faces found on this mesh
+    std::vector<packedContact> located, walls;
+    for (label i = 0; i < nRecords<packedContact>(read_); ++i)
+    {
+        const packedContact r = unpack<packedContact>(read_, i);
+        (r.face >= 0 ? walls : located).push_back(r);
+    }
     read_ = packedRecords();
-
-    std::vector<packedContact> records;
-    for (const packedRecords& q : all)
-    {
-        for (label i = 0; i < nRecords<packedContact>(q); ++i)
-        {
-            records.push_back(unpack<packedContact>(q, i));
-        }
-    }
-
-    // Each wall face found by its processor (every processor has the
-    // same records)
-    std::map<centreKey, label> byCentre;
-    labelList faceIds(records.size(), label(-1));
-    forAll(faceIds, k)
-    {
-        if (records[k].face >= 0)
-        {
-            faceIds[k] =
-                findFace(records[k], faces_.own(), faces_.myFaceStart(), byCentre);
-        }
-    }
-    Pstream::listCombineGather(faceIds, maxEqOp<label>());
-    Pstream::listCombineScatter(faceIds);
-
-    std::vector<hardSphere::CarriedContact> carried;
     label dropped = 0;
-    forAll(faceIds, k)
+    label anyWalls = walls.size();
+    reduce(anyWalls, sumOp<label>());
+    if (anyWalls)
     {
-        const packedContact& r = records[k];
+        const std::vector<packedContact> w =
+            locatedWalls(walls, faces_.own(), dropped);
+        located.insert(located.end(), w.begin(), w.end());
+    }
+
+    // Each parcel registered with its directory, each contact sent to the
+    // directories of its parcels
+    List<std::vector<packedIdentity>> idsTo(nProcs);
+    for (label k = 0; k < nOwn; ++k)
+    {
+        idsTo[directoryOf(bodies[k].id)].push_back({bodies[k].id});
+    }
+    List<std::vector<routedContact>> contactsTo(nProcs);
+    for (const packedContact& r : located)
+    {
+        const hardSphere::ContactKey k = keyOf(r);
+        contactsTo[directoryOf(k.first)].push_back({r, 0});
+        if (!k.wall())
+        {
+            contactsTo[directoryOf(k.second)].push_back({r, 1});
+        }
+    }
+    const List<std::vector<packedIdentity>> registered = route(idsTo);
+    std::vector<routedContact> routed = flattened(route(contactsTo));
+
+    // The directory: each contact (once: decomposePar copies a serial
+    // case's file to every processor, and duplicates are the same contact)
+    // to the processor of its parcel, if any holds it
+    std::vector<std::pair<hardSphere::BodyId, label>> where;
+    forAll(registered, q)
+    {
+        for (const packedIdentity& p : registered[q]) where.push_back({p.id, q});
+    }
+    std::sort(where.begin(), where.end());
+    const auto processorOf = [&where](const hardSphere::BodyId& id) -> label
+    {
+        const auto at = std::lower_bound
+        (
+            where.begin(), where.end(), std::make_pair(id, label(-1))
+        );
+        return at != where.end() && at->first == id ? at->second : -1;
+    };
+    const auto before = [](const routedContact& a, const routedContact& b)
+    {
+        const hardSphere::ContactKey ka = keyOf(a.contact), kb = keyOf(b.contact);
+        return ka < kb || (ka == kb && a.role < b.role);
+    };
+    std::stable_sort(routed.begin(), routed.end(), before);
+    label counted = 0;
+    List<std::vector<packedContact>> deliverTo(nProcs);
+    for (std::size_t i = 0; i < routed.size(); ++i)
+    {
+        if (i > 0 && !before(routed[i - 1], routed[i]))
+        {
+            continue;   // (a duplicate)
+        }
+        const routedContact& r = routed[i];
+        const hardSphere::ContactKey k = keyOf(r.contact);
+        counted += r.role == 0;
+        const label proc = processorOf(r.role == 0 ? k.first : k.second);
+        if (proc >= 0)
+        {
+            deliverTo[proc].push_back(r.contact);
+        }
+    }
+
+    // This processor's: the contacts of its parcels (a pair of two of them
+    // comes twice)
+    std::vector<hardSphere::CarriedContact> carried;
+    for (const packedContact& r : flattened(route(deliverTo)))
+    {
         hardSphere::CarriedContact c;
-        c.key.first = {r.firstProc, r.firstId};
-        c.key.second = {r.secondProc, r.secondId};
-        c.key.face = r.face < 0 ? -1 : faceIds[k];
-        c.key.image = r.image;
+        c.key = keyOf(r);
         c.normalImpulse = r.normalImpulse;
         c.tangentImpulse = toEigen(r.tangentImpulse);
-        if (r.face >= 0 && c.key.face < 0)
-        {
-            ++dropped;
-            continue;
-        }
         carried.push_back(c);
     }
+    std::sort
+    (
+        carried.begin(), carried.end(),
+        [](const hardSphere::CarriedContact& a, const hardSphere::CarriedContact& b)
+        { return a.key < b.key; }
+    );
+    carried.erase
+    (
+        std::unique
+        (
+            carried.begin(), carried.end(),
+            [](const hardSphere::CarriedContact& a, const hardSphere::CarriedContact& b)
+            { return a.key == b.key; }
+        ),
+        carried.end()
+    );
     resolver_.carried().load(carried);
-    if (carried.size() || dropped)
+
+    label heldMax = carried.size();
+    reduce(counted, sumOp<label>());
+    reduce(dropped, sumOp<label>());
+    reduce(heldMax, maxOp<label>());
+    if (counted || dropped)
     {
-        Info<< "    trajectory restart: " << resolver_.carried().size()
+        Info<< "    trajectory restart: " << counted
             << " resting contacts carried from "
             << fileName(instance()/local()/name()).c_str();
+        if (Pstream::parRun())
+        {
+            Info<< " (at most " << heldMax << " held by one processor)";
+        }
         if (dropped)
         {
             Info<< ", " << dropped << " dropped (wall face not found)";

@@ -24,13 +24,18 @@ Description
         impulses    (normal impulse, tangential impulse (from the first
                     body)), 17 digits: exact
         faceCentres the wall face's centre ((0 0 0) for a pair)
-    At start-up every processor reads its own file and the contacts of all
-    are gathered (decomposePar copies a serial case's file to every
-    processor: duplicates are the same contact). A wall face is found by
-    its identity, or, when the faces are numbered otherwise (another
-    decomposition), by its centre, among the faces of the processor whose
-    face it is; a contact whose face is not found is
-    dropped (its warm start from zero; the log counts them). No file (a
+    At start-up every processor reads its own file (decomposePar copies a
+    serial case's file to every processor: duplicates are the same
+    contact). Before the first step the contacts go to the processors of
+    their parcels through directories (the processor of a parcel
+    identity's hash learns where the parcel is and gets its contacts), so
+    that each processor ends with its own parcels' contacts only, whatever
+    the decomposition was at the write: no processor holds every contact.
+    A wall face is found, at the processor of its centre's hash, among
+    every processor's faces with that centre: by its identity, or, when
+    the faces are numbered otherwise (another decomposition), by its
+    centre; a contact whose face is not found is dropped (its warm start
+    from zero; the log counts them). No file (a
     first start, an older case): nothing carried.
 
 SourceFiles
@@ -107,6 +112,9 @@ private:
     //- Contacts read at start-up (this processor's file), packed
     trajectoryCollisionDetail::packedRecords read_;
 
+    //- Have they gone to their parcels' processors (load)?
+    bool loaded_ = false;
+
 
 public:
 
@@ -133,10 +141,17 @@ public:
 
     // Member Functions
 
-        //- Gather all processors' contacts read at start-up into the
-        //  resolver's carried impulses (each wall face found by the
-        //  processor whose face it is); log them
-        void load();
+        //- Have the contacts read at start-up been loaded?
+        bool loaded() const
+        {
+            return loaded_;
+        }
+
+        //- Before the first step, on every processor alike (the first nOwn
+        //  of bodies are this processor's parcels): the contacts read at
+        //  start-up to the processors of their parcels, into the
+        //  resolver's carried impulses; log them
+        void load(const std::vector<hardSphere::Body>& bodies, label nOwn);
 
         //- Read this processor's file
         virtual bool readData(Istream& is);
