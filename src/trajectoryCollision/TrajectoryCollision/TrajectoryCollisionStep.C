@@ -203,30 +203,30 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
     resolver_.observe(nullptr, nullptr);
 
     label tainted = 0;
-    bool holds =
-        haloHolds(h, bodies_, resolver_.bodiesByIdentity(), log, dt, tainted);
+    const label faults =
+        haloFaults(h, bodies_, resolver_.bodiesByIdentity(), log, dt, tainted);
 
     // Resting contacts are solved network by network: here, those whose
     // parcels are all own (and whose carried impulses are here: every
     // processor holds every one, or they came with their parcels,
     // distributedWarmStart.H);
-    // networks across processors only by the replicated step
-    label across = stats.restingAcross;
+    // networks across processors only by the replicated step. The verdict
+    // and the figures, with the step's counts, in one reduction.
     const bool impulsesElsewhere = !warmStarts_.complete();  // (all alike)
-    figures.copies = h.copies;
-    figures.copiesMax = h.copies;
-    figures.bytesMax = h.bytesSent;
-    figures.tainted = tainted;
-    {
-        exchangeTime timing;
-        reduce(across, sumOp<label>());
-        reduce(figures.copies, sumOp<label>());
-        reduce(figures.copiesMax, maxOp<label>());
-        reduce(figures.bytesMax, maxOp<label>());
-        reduce(figures.tainted, sumOp<label>());
-    }
+    labelList verdict
+    ({
+        faults, label(stats.restingAcross), h.copies, h.copies, h.bytesSent,
+        tainted
+    });
+    const combined sum = combined::sum, max = combined::max;
+    sumOverProcessors(stats, verdict, {sum, sum, sum, max, max, sum});
+    const label across = verdict[1];
+    figures.copies = verdict[2];
+    figures.copiesMax = verdict[3];
+    figures.bytesMax = verdict[4];
+    figures.tainted = verdict[5];
     figures.restingAcross = across;
-    holds = holds && across == 0 && !impulsesElsewhere;
+    const bool holds = verdict[0] == 0 && across == 0 && !impulsesElsewhere;
     if (across > 0)
     {
         haloPause_ = 10;        // a bed across processors stays so a while
@@ -241,7 +241,6 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
     {
         warmStarts_.keepOwn(resolver_.carried(), resolver_, bodies_, outcomes_, nMine);
     }
-    sumOverProcessors(stats);
     bodyOf = identity(nMine);       // the own bodies come first, in order
     return true;
 }
@@ -384,14 +383,6 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
         stats = resolveReplicated(dt, nMine, bodyOf);
     }
     accumulateErosion(figures.halo);
-    figures.facesMax = wallFaces_.held();
-    figures.ownMin = figures.ownMax = local.size();
-    {
-        exchangeTime timing;
-        reduce(figures.facesMax, maxOp<label>());
-        reduce(figures.ownMin, minOp<label>());
-        reduce(figures.ownMax, maxOp<label>());
-    }
 
     // Hand the outcome to the two half-steps through f
     handBack(local, a, bodyOf, dt);
@@ -400,14 +391,21 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
     // waits for the slowest processor)
     const scalar exchange = exchangeTime::total() - exchangeStart;
     const scalar cpu = threadCpuTime() - cpuStart - exchange;
-    figures.cpuMin = figures.cpuMax = cpu;
-    figures.cpuMeanMin = figures.cpuMeanMax = report_.meanCpu(cpu);
-    figures.exchangeMax = exchange;
-    reduce(figures.cpuMin, minOp<scalar>());
-    reduce(figures.cpuMax, maxOp<scalar>());
-    reduce(figures.cpuMeanMin, minOp<scalar>());
-    reduce(figures.cpuMeanMax, maxOp<scalar>());
-    reduce(figures.exchangeMax, maxOp<scalar>());
+    // The figures of the log over the processors (two reductions)
+    const scalar meanCpu = report_.meanCpu(cpu);
+    const combined max = combined::max, min = combined::min;
+    scalarList times({cpu, cpu, meanCpu, meanCpu, exchange});
+    reduceTogether(times, {min, max, min, max, max});
+    figures.cpuMin = times[0];
+    figures.cpuMax = times[1];
+    figures.cpuMeanMin = times[2];
+    figures.cpuMeanMax = times[3];
+    figures.exchangeMax = times[4];
+    labelList held({wallFaces_.held(), label(local.size()), label(local.size())});
+    reduceTogether(held, {max, min, max});
+    figures.facesMax = held[0];
+    figures.ownMin = held[1];
+    figures.ownMax = held[2];
     report_.write(stats, cpu, settings_.restingSpeed > 0, gravity_, figures);
 }
 

@@ -86,11 +86,10 @@ hardSphere::Box haloWidth
         s = max(s, startPath(b, dt));
         box.include(b.position);
     }
-    {
-        exchangeTime timing;
-        reduce(r, maxOp<scalar>());
-        reduce(s, maxOp<scalar>());
-    }
+    scalarList largest({r, s});
+    reduceTogether(largest, {combined::max, combined::max});
+    r = largest[0];
+    s = largest[1];
     h.halo = 2*r + 2*max(haloMargin*s, h.restingReach);
     h.reach = haloMargin*s;
     h.longestPath = s;
@@ -504,7 +503,7 @@ void Foam::trajectoryCollisionDetail::buildHalo
 }
 
 
-bool Foam::trajectoryCollisionDetail::haloHolds
+Foam::label Foam::trajectoryCollisionDetail::haloFaults
 (
     haloStep& h,
     const std::vector<hardSphere::Body>& bodies,
@@ -600,10 +599,7 @@ bool Foam::trajectoryCollisionDetail::haloHolds
     const label pairs = spedUpPairs(h, bodies, travelOf, dt, bytesSpedUp);
     h.bytesSent += bytesSpedUp;
     tainted += pairs;
-    label bad = tainted + (travel > h.reach);
-    exchangeTime timing;
-    reduce(bad, sumOp<label>());
-    return bad == 0;
+    return tainted + (travel > h.reach);
 }
 
 

@@ -107,11 +107,12 @@ void buildHalo
 //  indices in the order of their identities): is the decomposed step the
 //  whole scene's step? Sends the histories of the copies to where they
 //  were copied, checks the copies received, and the speeds reached
-//  (reach) and the parcels sped up beyond their allowance. True on all
-//  processors, or false on all. tainted: own parcels found tainted here,
-//  and parcels found within reach of a sped-up one that the halo did not
-//  hold with them.
-bool haloHolds
+//  (reach) and the parcels sped up beyond their allowance. Returns the
+//  faults found here: the step holds when no processor finds one (the
+//  caller sums them with the step's other figures, in one reduction).
+//  tainted: own parcels found tainted here, and parcels found within
+//  reach of a sped-up one that the halo did not hold with them.
+label haloFaults
 (
     haloStep& h,
     const std::vector<hardSphere::Body>& bodies,

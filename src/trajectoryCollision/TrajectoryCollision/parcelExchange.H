@@ -295,10 +295,25 @@ struct packedEvent
         std::vector<hardSphere::Body>& receivedBodies
     );
 
+    //- How a figure is combined over the processors
+    enum class combined { sum, max, min };
+
+    //- Figures combined over the processors in one reduction, entry k of
+    //  values by rule k (each reduction is a round of messages whose
+    //  latency grows with the processors: a step makes few)
+    void reduceTogether(labelList& values, const List<combined>& rules);
+    void reduceTogether(scalarList& values, const List<combined>& rules);
+
     //- The step's counts summed over the processors (the largest of the
     //  largest: events of one parcel, sweeps, cluster (its own parcels and
-    //  copies)); each processor counted its own parcels' events
-    void sumOverProcessors(hardSphere::StepStatistics& s);
+    //  copies)); each processor counted its own parcels' events. extra:
+    //  more figures to combine in the same reduction (by their rules)
+    void sumOverProcessors
+    (
+        hardSphere::StepStatistics& s,
+        labelList& extra,
+        const List<combined>& rules
+    );
 
 } // End namespace trajectoryCollisionDetail
 } // End namespace Foam
