@@ -117,12 +117,27 @@ def effectiveWidth(copiesPerOwn, L):
     return L*(-1 + math.sqrt(1 + copiesPerOwn))/2
 
 
+#: Rounds of messages of a decomposed (halo) step of the model: reductions
+#: (the meet before its clock starts, the resting speed, the halo width, the
+#: processors' boxes (gather and scatter), the wall faces' region, the
+#: faces' reach, the verdict with the step's counts, the log's times) and
+#: point-to-point exchanges (the positions near each neighbour, the copies,
+#: their histories, the sped-up parcels, the wall impacts), each with
+#: PstreamBuffers' all-to-all of the sizes
+REDUCTIONS, EXCHANGES = 9, 5
+
+#: Latency of one message [s], bandwidth [bytes/s], neighbours of a cube
+LATENCY, BANDWIDTH, NEIGHBOURS = 5e-6, 1e9, 26
+
+
 def project(cost, W, N=1e6):
     """The model's CPU per step on P ranks for N parcels: own N/P plus the
     copies, each costing the serial per-parcel cost (measured), plus the
-    exchange (each rank sends its boundary parcels' positions, copies and
-    histories: about 200 bytes a copy, at 1 GB/s, and 26 neighbours at
-    5 us latency per message, 4 messages a step). Copies: the parcels
+    exchange: each rank sends its boundary parcels' positions, copies and
+    histories (about 200 bytes a copy, at BANDWIDTH) to its NEIGHBOURS in
+    each of the EXCHANGES, at LATENCY a message, and each exchange's
+    all-to-all of sizes and each of the REDUCTIONS (a tree: gather and
+    scatter) takes log2(P) and 2 log2(P) latencies. Copies: the parcels
     within W of a cubic subdomain of side l = L/P^(1/3) (L the box of N
     parcels at 2 % solids): ((l + 2W)^3 - l^3)/l^3 of own (scotch blocks
     are about cubes), with W the width the copies measured on 4 ranks
@@ -136,7 +151,9 @@ def project(cost, W, N=1e6):
         f = ((l + 2*W)**3 - l**3)/l**3
         own = N/P
         compute = cost*own*(1 + f)
-        comm = 200*own*f/1e9 + 26*4*5e-6
+        hops = math.log2(P)
+        comm = (200*own*f/BANDWIDTH + EXCHANGES*(NEIGHBOURS + hops)*LATENCY
+                + REDUCTIONS*2*hops*LATENCY)
         rows.append((P, own, f, 1e3*compute, 1e3*comm, 1e3*(compute + comm)))
     return L, rows
 
@@ -213,7 +230,10 @@ def main():
         print()
         print("Projection, 1e6 parcels (box %.3f m), step %g d: serial cost %.2f us per parcel-step "
               "(measured), copies within W = %.2f mm of a subdomain (from the copies on 4 ranks; "
-              "halo width H = %.2f mm)" % (Lp, 0.1*factor, 1e6*cost, 1e3*W, 1e3*H))
+              "halo width H = %.2f mm); exchange: %d exchanges with %d neighbours and %d "
+              "reductions a step, %g us a message, %g GB/s"
+              % (Lp, 0.1*factor, 1e6*cost, 1e3*W, 1e3*H, EXCHANGES, NEIGHBOURS, REDUCTIONS,
+                 1e6*LATENCY, BANDWIDTH/1e9))
         print()
         print("| ranks | own per rank | copies / own | compute [ms/step] | exchange [ms/step] "
               "| model per rank [ms/step] |")

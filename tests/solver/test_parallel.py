@@ -598,8 +598,11 @@ class Decompositions(unittest.TestCase):
     and a random layout puts nearly every parcel next to another rank), with the cloud never reordered (sortInterval 0) and reordered
     by cell in every step (1), are those of the serial run (1e-10: the
     bodies are resolved in the order of their identities everywhere, so
-    the same arithmetic is done; what is left is the written precision).
-    Scenes: the boundary scene (pairs, a cradle and wall impacts on the
+    the same arithmetic is done; what is left is the written precision),
+    and so are the step's figures combined over the ranks (collisions.dat:
+    pair and wall collisions, the most events of one parcel and the
+    resting contacts in every step exactly, the energy dissipated to
+    1e-12 of the run's total: sums in another order). Scenes: the boundary scene (pairs, a cradle and wall impacts on the
     slab boundaries) and a gas of 200 spheres under gravity with walls for
     100 steps. The halo must carry the decomposed steps (copies held, the
     check passing in most steps). No rank holds every wall face: on 4
@@ -618,9 +621,18 @@ class Decompositions(unittest.TestCase):
                     case = BoxCase(os.path.join(WORK, "Decomp_%s_%d%s%d" % (name, n, method, interval)),
                                    coeffs=dict(self.coeffs, sortInterval=interval), **kw)
                     states = case.run(parcels, nProcs=n, method=method)
+                    rows = read_collisions(case)
                     if reference is None:
-                        reference = states
+                        reference, referenceRows = states, rows
+                        total = sum(r["dissipated"] for r in rows)
                         continue
+                    self.assertEqual(len(rows), len(referenceRows))
+                    for k, (r, q) in enumerate(zip(rows, referenceRows)):
+                        for column in ("pair", "wall", "maxEvents", "resting"):
+                            self.assertEqual(r[column], q[column], "%s, step %d, %d ranks, %s"
+                                             % (column, k + 1, n, method))
+                        self.assertLess(abs(r["dissipated"] - q["dissipated"]), 1e-12 * total,
+                                        "dissipated, step %d, %d ranks, %s" % (k + 1, n, method))
                     self.assertEqual(sorted(states), sorted(reference))
                     for t in reference:
                         d = worstDifference(reference[t], states[t])

@@ -216,15 +216,18 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
     labelList verdict
     ({
         faults, label(stats.restingAcross), h.copies, h.copies, h.bytesSent,
-        tainted
+        tainted, wallFaces_.held(), nMine, nMine
     });
-    const combined sum = combined::sum, max = combined::max;
-    sumOverProcessors(stats, verdict, {sum, sum, sum, max, max, sum});
+    const combined sum = combined::sum, max = combined::max, min = combined::min;
+    sumOverProcessors(stats, verdict, {sum, sum, sum, max, max, sum, max, min, max});
     const label across = verdict[1];
     figures.copies = verdict[2];
     figures.copiesMax = verdict[3];
     figures.bytesMax = verdict[4];
     figures.tainted = verdict[5];
+    figures.facesMax = verdict[6];
+    figures.ownMin = verdict[7];
+    figures.ownMax = verdict[8];
     figures.restingAcross = across;
     const bool holds = verdict[0] == 0 && across == 0 && !impulsesElsewhere;
     if (across > 0)
@@ -391,21 +394,36 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
     // waits for the slowest processor)
     const scalar exchange = exchangeTime::total() - exchangeStart;
     const scalar cpu = threadCpuTime() - cpuStart - exchange;
-    // The figures of the log over the processors (two reductions)
+    // The figures of the log over the processors: the times, with the
+    // energy a halo step dissipated on each (one reduction); the counts of
+    // a replicated step (a halo step combined them with its verdict)
     const scalar meanCpu = report_.meanCpu(cpu);
-    const combined max = combined::max, min = combined::min;
+    const combined sum = combined::sum, max = combined::max, min = combined::min;
     scalarList times({cpu, cpu, meanCpu, meanCpu, exchange});
-    reduceTogether(times, {min, max, min, max, max});
+    List<combined> rules({min, max, min, max, max});
+    if (figures.halo)
+    {
+        times.append(stats.energyDissipated);
+        rules.append(sum);
+    }
+    reduceTogether(times, rules);
     figures.cpuMin = times[0];
     figures.cpuMax = times[1];
     figures.cpuMeanMin = times[2];
     figures.cpuMeanMax = times[3];
     figures.exchangeMax = times[4];
-    labelList held({wallFaces_.held(), label(local.size()), label(local.size())});
-    reduceTogether(held, {max, min, max});
-    figures.facesMax = held[0];
-    figures.ownMin = held[1];
-    figures.ownMax = held[2];
+    if (figures.halo)
+    {
+        stats.energyDissipated = times[5];
+    }
+    else
+    {
+        labelList held({wallFaces_.held(), nMine, nMine});
+        reduceTogether(held, {max, min, max});
+        figures.facesMax = held[0];
+        figures.ownMin = held[1];
+        figures.ownMax = held[2];
+    }
     report_.write(stats, cpu, settings_.restingSpeed > 0, gravity_, figures);
 }
 

@@ -376,10 +376,6 @@ void Foam::trajectoryCollisionDetail::sumOverProcessors
     figures.append(extra);
     how.append(rules);
     reduceTogether(figures, how);
-    {
-        exchangeTime timing;
-        reduce(s.energyDissipated, sumOp<scalar>());
-    }
     s.pairCollisions = figures[0];
     s.wallCollisions = figures[1];
     s.cappedEvents = figures[2];

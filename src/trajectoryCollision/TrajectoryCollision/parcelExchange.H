@@ -307,7 +307,8 @@ struct packedEvent
     //- The step's counts summed over the processors (the largest of the
     //  largest: events of one parcel, sweeps, cluster (its own parcels and
     //  copies)); each processor counted its own parcels' events. extra:
-    //  more figures to combine in the same reduction (by their rules)
+    //  more figures to combine in the same reduction (by their rules).
+    //  (The energy dissipated is summed with the step's times, at its end.)
     void sumOverProcessors
     (
         hardSphere::StepStatistics& s,
