@@ -415,18 +415,35 @@ bool Foam::trajectoryRestart::readData(Istream& is)
 
 bool Foam::trajectoryRestart::writeData(Ostream& os) const
 {
-    using trajectoryCollisionDetail::toFoam;
-
-    std::vector<hardSphere::BodyId> mine;
-    local_(mine);
-    std::sort(mine.begin(), mine.end());
+    using namespace trajectoryCollisionDetail;
 
     DynamicList<FixedList<label, 6>> bodies;
     DynamicList<FixedList<scalar, 4>> impulses;
     DynamicList<vector> centres;
+    const auto append = [&](const packedContact& r)
+    {
+        bodies.append({r.firstProc, r.firstId, r.secondProc, r.secondId, r.face, r.image});
+        impulses.append
+        ({
+            r.normalImpulse, r.tangentImpulse.x(), r.tangentImpulse.y(),
+            r.tangentImpulse.z()
+        });
+        centres.append(r.faceCentre);
+    };
+
+    // Written before the first step (no step has taken them): as read
+    for (label i = 0; !loaded_ && i < nRecords<packedContact>(read_); ++i)
+    {
+        append(unpack<packedContact>(read_, i));
+    }
+
+    std::vector<hardSphere::BodyId> mine;
+    local_(mine);
+    std::sort(mine.begin(), mine.end());
     const std::vector<hardSphere::WallFace>& held = resolver_.walls();
     for (const hardSphere::CarriedContact& c : resolver_.carried().entries())
     {
+        if (!loaded_) break;
         if (!std::binary_search(mine.begin(), mine.end(), c.key.first))
         {
             continue;   // another processor's parcel, or one gone
@@ -438,19 +455,14 @@ bool Foam::trajectoryRestart::writeData(Ostream& os) const
         {
             continue;   // (not held: not touched in the last step)
         }
-        FixedList<label, 6> b;
-        b[0] = label(k.first.origin);
-        b[1] = label(k.first.index);
-        b[2] = label(k.second.origin);
-        b[3] = label(k.second.index);
-        b[4] = label(k.face);
-        b[5] = k.image;
-        bodies.append(b);
-        FixedList<scalar, 4> J;
-        J[0] = c.normalImpulse;
-        for (int d = 0; d < 3; ++d) J[d + 1] = c.tangentImpulse[d];
-        impulses.append(J);
-        centres.append(face ? toFoam(face->centre) : vector(Zero));
+        append
+        ({
+            label(k.first.origin), label(k.first.index),
+            label(k.second.origin), label(k.second.index),
+            label(k.face), label(k.image),
+            c.normalImpulse, toFoam(c.tangentImpulse),
+            face ? toFoam(face->centre) : vector(Zero)
+        });
     }
 
     // Every digit of the impulses: the restart's warm start is exact

@@ -156,7 +156,8 @@ public:
         //- Read this processor's file
         virtual bool readData(Istream& is);
 
-        //- Write this processor's parcels' carried contacts
+        //- Write this processor's parcels' carried contacts (before the
+        //  first step, which loads them: those read, as they were)
         virtual bool writeData(Ostream& os) const;
 };
 
