@@ -37,6 +37,31 @@ bool involves(const hardSphere::CarriedContact& c, const std::vector<hardSphere:
 } // End anonymous namespace
 
 
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class EndOf>
+void Foam::trajectoryCollisionDetail::distributedWarmStart::remember
+(
+    const std::vector<hardSphere::Body>& bodies,
+    std::vector<label>& resting,
+    const EndOf& endOf
+)
+{
+    std::sort
+    (
+        resting.begin(), resting.end(),
+        [&](label a, label b) { return bodies[a].id < bodies[b].id; }
+    );
+    resting_.resize(resting.size());
+    end_.resize(resting.size());
+    for (label m = 0; m < label(resting.size()); ++m)
+    {
+        resting_[m] = bodies[resting[m]].id;
+        end_[m] = endOf(resting[m]);
+    }
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::trajectoryCollisionDetail::distributedWarmStart::keepOwn
@@ -56,19 +81,10 @@ void Foam::trajectoryCollisionDetail::distributedWarmStart::keepOwn
             inNetworks.push_back(k);
         }
     }
-    std::sort
-    (
-        inNetworks.begin(), inNetworks.end(),
-        [&](label a, label b) { return bodies[a].id < bodies[b].id; }
-    );
-    resting_.resize(inNetworks.size());
-    end_.resize(inNetworks.size());
-    for (label m = 0; m < label(inNetworks.size()); ++m)
+    remember(bodies, inNetworks, [&](label k)
     {
-        const label k = inNetworks[m];
-        resting_[m] = bodies[k].id;
-        end_[m] = bodies[k].position + outcomes[k].displacement;
-    }
+        return hardSphere::Vector(bodies[k].position + outcomes[k].displacement);
+    });
     whole_ = false;
     complete_ = true;
     // (the step's contacts are those of its networks: of own parcels, or
@@ -243,18 +259,7 @@ void Foam::trajectoryCollisionDetail::distributedWarmStart::restarted
     {
         if (among(involved, bodies[k].id)) inContacts.push_back(k);
     }
-    std::sort
-    (
-        inContacts.begin(), inContacts.end(),
-        [&](label a, label b) { return bodies[a].id < bodies[b].id; }
-    );
-    resting_.resize(inContacts.size());
-    end_.resize(inContacts.size());
-    for (label m = 0; m < label(inContacts.size()); ++m)
-    {
-        resting_[m] = bodies[inContacts[m]].id;
-        end_[m] = bodies[inContacts[m]].position;
-    }
+    remember(bodies, inContacts, [&](label k) { return bodies[k].position; });
     whole_ = false;
     complete_ = true;
 }

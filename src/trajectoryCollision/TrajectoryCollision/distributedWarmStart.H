@@ -91,6 +91,17 @@ class distributedWarmStart
     std::vector<hardSphere::BodyId> resting_;
     std::vector<hardSphere::Vector> end_;
 
+    //- Take the bodies of indices resting (own) as this processor's
+    //  resting parcels, in the order of their identities, each ending at
+    //  endOf(index)
+    template<class EndOf>
+    void remember
+    (
+        const std::vector<hardSphere::Body>& bodies,
+        std::vector<label>& resting,
+        const EndOf& endOf
+    );
+
 public:
 
     //- Can the halo step's resting networks have started from the carried
