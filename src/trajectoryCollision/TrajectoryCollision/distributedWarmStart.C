@@ -144,7 +144,8 @@ void Foam::trajectoryCollisionDetail::distributedWarmStart::forward
     // holds its end position (the leavers' contacts in the order of their
     // keys: the same records whatever the hash table's order)
     const label nProcs = Pstream::nProcs();
-    List<packedRecords> idsTo(nProcs), contactsTo(nProcs);
+    List<std::vector<packedIdentity>> idsTo(nProcs);
+    List<std::vector<packedCarried>> contactsTo(nProcs);
     if (!left.empty())
     {
         std::vector<hardSphere::BodyId> leavers;
@@ -174,37 +175,20 @@ void Foam::trajectoryCollisionDetail::distributedWarmStart::forward
         forAll(sentTo, q)
         {
             const std::vector<hardSphere::BodyId>& sent = sentTo[q];
-            if (sent.empty()) continue;
-            setSize<packedIdentity>(idsTo[q], sent.size());
-            for (label i = 0; i < label(sent.size()); ++i)
-            {
-                pack(packedIdentity{sent[i]}, idsTo[q], i);
-            }
-            std::vector<hardSphere::CarriedContact> toQ;
+            for (const hardSphere::BodyId& id : sent) idsTo[q].push_back({id});
             for (const hardSphere::CarriedContact& c : theirs)
             {
-                if (involves(c, sent)) toQ.push_back(c);
-            }
-            setSize<packedCarried>(contactsTo[q], toQ.size());
-            for (label i = 0; i < label(toQ.size()); ++i)
-            {
-                pack(packedCarried{toQ[i]}, contactsTo[q], i);
+                if (!sent.empty() && involves(c, sent)) contactsTo[q].push_back({c});
             }
         }
     }
     label bytes = 0;
-    const List<packedRecords> ids = exchangeRecords(idsTo, bytes);
-    const List<packedRecords> contacts = exchangeRecords(contactsTo, bytes);
+    const std::vector<packedIdentity> ids = flattened(sendRecords(idsTo, bytes));
+    const std::vector<packedCarried> contacts = flattened(sendRecords(contactsTo, bytes));
 
     // Those own here now are taken, with their contacts
     std::vector<hardSphere::BodyId> offered;
-    forAll(ids, q)
-    {
-        for (label i = 0; i < nRecords<packedIdentity>(ids[q]); ++i)
-        {
-            offered.push_back(unpack<packedIdentity>(ids[q], i).id);
-        }
-    }
+    for (const packedIdentity& p : ids) offered.push_back(p.id);
     std::sort(offered.begin(), offered.end());
     std::vector<hardSphere::BodyId> taken;
     if (!offered.empty())
@@ -216,13 +200,9 @@ void Foam::trajectoryCollisionDetail::distributedWarmStart::forward
     }
     std::sort(taken.begin(), taken.end());
     std::vector<hardSphere::CarriedContact> arriving;
-    forAll(contacts, q)
+    for (const packedCarried& p : contacts)
     {
-        for (label i = 0; i < nRecords<packedCarried>(contacts[q]); ++i)
-        {
-            const hardSphere::CarriedContact c = unpack<packedCarried>(contacts[q], i).contact;
-            if (involves(c, taken)) arriving.push_back(c);
-        }
+        if (involves(p.contact, taken)) arriving.push_back(p.contact);
     }
     carried.add(arriving);
 

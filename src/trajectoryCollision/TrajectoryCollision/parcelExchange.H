@@ -28,8 +28,10 @@ SourceFiles
 #include "vector.H"
 #include "stepResolver.hpp"
 #include "trajectoryWallFaces.H"
+#include "Pstream.H"
 
 #include <type_traits>
+#include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -281,6 +283,52 @@ struct packedEvent
         const List<packedRecords>& toProc,
         label& bytes
     );
+
+    //- Records to[q] sent to each other processor q that has some (this
+    //  processor's own, to[myProcNo()], kept), packed and unpacked around
+    //  exchangeRecords; what each processor sent here, by sender
+    template<class Record>
+    List<std::vector<Record>> sendRecords
+    (
+        const List<std::vector<Record>>& to,
+        label& bytes
+    )
+    {
+        const label me = Pstream::myProcNo();
+        List<packedRecords> packed(to.size());
+        forAll(to, q)
+        {
+            if (q == me) continue;
+            setSize<Record>(packed[q], to[q].size());
+            for (label i = 0; i < label(to[q].size()); ++i)
+            {
+                pack(to[q][i], packed[q], i);
+            }
+        }
+        const List<packedRecords> got = exchangeRecords(packed, bytes);
+        List<std::vector<Record>> from(to.size());
+        from[me] = to[me];
+        forAll(got, q)
+        {
+            for (label i = 0; i < nRecords<Record>(got[q]); ++i)
+            {
+                from[q].push_back(unpack<Record>(got[q], i));
+            }
+        }
+        return from;
+    }
+
+    //- The records of all senders, in the senders' order
+    template<class Record>
+    std::vector<Record> flattened(const List<std::vector<Record>>& lists)
+    {
+        std::vector<Record> all;
+        for (const std::vector<Record>& l : lists)
+        {
+            all.insert(all.end(), l.begin(), l.end());
+        }
+        return all;
+    }
 
     //- The wall impacts of this processor's parcels (impacts, on bodies) on
     //  other processors' faces, sent to those processors; the impacts of theirs

@@ -105,45 +105,12 @@ namespace
         return k;
     }
 
-    //- Each processor's records to[q] sent to processor q (this
-    //  processor's own kept); what each processor sent here, by sender
+    //- Records to their processors (sendRecords), the bytes not counted
     template<class Record>
     List<std::vector<Record>> route(const List<std::vector<Record>>& to)
     {
-        const label me = Pstream::myProcNo();
-        List<packedRecords> packed(to.size());
-        forAll(to, q)
-        {
-            if (q == me) continue;
-            setSize<Record>(packed[q], to[q].size());
-            for (label i = 0; i < label(to[q].size()); ++i)
-            {
-                pack(to[q][i], packed[q], i);
-            }
-        }
         label bytes = 0;
-        const List<packedRecords> got = exchangeRecords(packed, bytes);
-        List<std::vector<Record>> from(to.size());
-        from[me] = to[me];
-        forAll(got, q)
-        {
-            for (label i = 0; i < nRecords<Record>(got[q]); ++i)
-            {
-                from[q].push_back(unpack<Record>(got[q], i));
-            }
-        }
-        return from;
-    }
-
-    template<class Record>
-    std::vector<Record> flattened(const List<std::vector<Record>>& lists)
-    {
-        std::vector<Record> all;
-        for (const std::vector<Record>& l : lists)
-        {
-            all.insert(all.end(), l.begin(), l.end());
-        }
-        return all;
+        return sendRecords(to, bytes);
     }
 
     //- The wall contacts (each on the directory of its face's centre) with
@@ -335,25 +302,9 @@ void Foam::trajectoryRestart::load
         c.tangentImpulse = toEigen(r.tangentImpulse);
         carried.push_back(c);
     }
-    std::sort
-    (
-        carried.begin(), carried.end(),
-        [](const hardSphere::CarriedContact& a, const hardSphere::CarriedContact& b)
-        { return a.key < b.key; }
-    );
-    carried.erase
-    (
-        std::unique
-        (
-            carried.begin(), carried.end(),
-            [](const hardSphere::CarriedContact& a, const hardSphere::CarriedContact& b)
-            { return a.key == b.key; }
-        ),
-        carried.end()
-    );
-    resolver_.carried().load(carried);
+    resolver_.carried().load(carried);     // (by key: a pair once)
 
-    label heldMax = carried.size();
+    label heldMax = resolver_.carried().size();
     reduce(counted, sumOp<label>());
     reduce(dropped, sumOp<label>());
     reduce(heldMax, maxOp<label>());
