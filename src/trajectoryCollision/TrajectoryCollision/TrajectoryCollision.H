@@ -374,16 +374,26 @@ class TrajectoryCollision
             const hardSphere::StepResolver::Share* share
         ) const;
 
+        //- The wall need of the first nOwn bodies at the first reach
+        //  (found in a pass over them made anyway)
+        struct ownWallNeed
+        {
+            hardSphere::Box need;
+            label nOwn;
+        };
+
         //- resolve, with the wall faces near bodies_ held (replicated:
         //  the same on every processor); resolved again with more faces
         //  when a body's search went beyond them (from carriedBefore, the
-        //  resting impulses carried into the step, when given; else a copy)
+        //  resting impulses carried into the step, when given; else a copy;
+        //  own: the first search's need of the own bodies, when known)
         hardSphere::StepStatistics resolveCovered
         (
             const scalar dt,
             const bool replicated,
             const hardSphere::StepResolver::Share* share,
-            const hardSphere::WarmStartCache* carriedBefore = nullptr
+            const hardSphere::WarmStartCache* carriedBefore = nullptr,
+            const ownWallNeed* own = nullptr
         ) const;
 
         //- Every processor resolves every parcel (this processor's: the

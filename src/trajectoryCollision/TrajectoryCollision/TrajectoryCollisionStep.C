@@ -24,25 +24,20 @@ namespace Foam
 namespace trajectoryCollisionDetail
 {
 
-//- The box the wall faces are searched in for bodies in a step of dt:
-//  each body's sphere (at walls or against bodies, the larger) over
-//  reach times its free path
+//- The box the wall faces are searched in for bodies[from ...] in a step
+//  of dt (includeWallNeed), with need (of the others) included
 inline hardSphere::Box wallNeed
 (
     const std::vector<hardSphere::Body>& bodies,
     const scalar dt,
-    const scalar reach
+    const scalar reach,
+    const std::size_t from = 0,
+    hardSphere::Box need = hardSphere::Box()
 )
 {
-    hardSphere::Box need;
-    for (const hardSphere::Body& b : bodies)
+    for (std::size_t i = from; i < bodies.size(); ++i)
     {
-        const scalar path =
-            b.velocity.norm()*dt + 0.5*b.acceleration.norm()*sqr(dt);
-        hardSphere::Box box;
-        box.include(b.position);
-        box.grow(max(b.radius, b.wallRadius) + reach*path);
-        need.include(box);
+        includeWallNeed(need, bodies[i], dt, reach);
     }
     return need;
 }
@@ -87,7 +82,8 @@ Foam::TrajectoryCollision<CloudType>::resolveCovered
     const scalar dt,
     const bool replicated,
     const hardSphere::StepResolver::Share* share,
-    const hardSphere::WarmStartCache* carriedBefore
+    const hardSphere::WarmStartCache* carriedBefore,
+    const ownWallNeed* own
 ) const
 {
     using namespace trajectoryCollisionDetail;
@@ -106,7 +102,7 @@ Foam::TrajectoryCollision<CloudType>::resolveCovered
         copy = resolver_.carried();
         carriedBefore = &copy;
     }
-    for (scalar reach = 2; ; reach *= 4)
+    for (scalar reach = firstWallReach; ; reach *= 4)
     {
         if (reach > 128)
         {
@@ -114,7 +110,13 @@ Foam::TrajectoryCollision<CloudType>::resolveCovered
         }
         else
         {
-            wallFaces_.cover(wallNeed(bodies_, dt, reach), replicated, resolver_);
+            // the first search's need of the own bodies may be known
+            const bool known = own && reach == firstWallReach;
+            const hardSphere::Box need =
+                known
+              ? wallNeed(bodies_, dt, reach, own->nOwn, own->need)
+              : wallNeed(bodies_, dt, reach);
+            wallFaces_.cover(need, replicated, resolver_);
         }
         const hardSphere::StepStatistics stats = resolve(dt, share);
         label left = resolver_.leftWallRegion();
@@ -199,7 +201,8 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
     const hardSphere::WarmStartCache carried(resolver_.carried());
     std::vector<hardSphere::HistoryEntry> log;
     resolver_.observe(&h.own, &log);
-    stats = resolveCovered(dt, false, nullptr, &carried);
+    const ownWallNeed own{h.ownWallNeed, nMine};
+    stats = resolveCovered(dt, false, nullptr, &carried, &own);
     resolver_.observe(nullptr, nullptr);
 
     label tainted = 0;

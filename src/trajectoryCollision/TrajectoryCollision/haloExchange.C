@@ -70,7 +70,8 @@ inline scalar pairReach(const hardSphere::Body& b, const scalar dt, const haloSt
 
 //- The halo's width H and the travel the check allows, from the largest
 //  radius and path of the step over all processors, and the box of this
-//  processor's parcels (one pass over them)
+//  processor's parcels (one pass over them, which also finds their need
+//  of wall faces at the first reach)
 hardSphere::Box haloWidth
 (
     const std::vector<hardSphere::Body>& mine,
@@ -85,6 +86,7 @@ hardSphere::Box haloWidth
         r = max(r, max(b.radius, b.wallRadius));
         s = max(s, startPath(b, dt));
         box.include(b.position);
+        includeWallNeed(h.ownWallNeed, b, dt, firstWallReach);
     }
     scalarList largest({r, s});
     reduceTogether(largest, {combined::max, combined::max});
@@ -587,11 +589,16 @@ Foam::label Foam::trajectoryCollisionDetail::haloFaults
     };
 
     // The farthest one went: within the halo's allowance? (One without
-    // events went its start's path, within it by the halo's width.)
+    // events went its start's path, within it by the halo's width.) Those
+    // with events through the log: each entry's speed and its body's
+    // start's, as travelOf takes them.
     scalar travel = 0;
-    for (int i = 0; i < n; ++i)
+    for (const hardSphere::HistoryEntry& e : log)
     {
-        if (h.own[i] && local.size(i) > 0) travel = max(travel, travelOf(i));
+        if (!h.own[e.body]) continue;
+        const hardSphere::Body& b = bodies[e.body];
+        const scalar speed = max(b.velocity.norm(), scalar(e.velocity.norm()));
+        travel = max(travel, speed*dt + 0.5*b.acceleration.norm()*sqr(dt));
     }
     // And no two parcels on two processors met that the halo did not hold
     // together

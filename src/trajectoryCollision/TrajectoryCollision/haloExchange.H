@@ -46,6 +46,7 @@ SourceFiles
 
 #include "parcelExchange.H"
 #include "haloCheck.hpp"
+#include "trajectoryWallFaces.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -78,6 +79,8 @@ struct haloStep
     scalar reach = 0;        //!< most travel the check allows, f s
     scalar longestPath = 0;  //!< s, the longest path of the step's start
     scalar restingReach = 0; //!< half the gap a resting contact may close
+    //- The own bodies' wall need at the first reach (includeWallNeed)
+    hardSphere::Box ownWallNeed;
     label copies = 0;
     label bytesSent = 0;
 };

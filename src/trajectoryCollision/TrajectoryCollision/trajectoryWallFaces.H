@@ -191,6 +191,34 @@ public:
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+
+namespace trajectoryCollisionDetail
+{
+
+//- The reach of a step's first search of the wall faces (then four times
+//  wider while a body's search goes beyond the faces held)
+constexpr scalar firstWallReach = 2;
+
+//- Include in need the box the wall faces are searched in for body b in a
+//  step of dt: its sphere (at walls or against bodies, the larger) grown
+//  by reach times its free path
+inline void includeWallNeed
+(
+    hardSphere::Box& need,
+    const hardSphere::Body& b,
+    const scalar dt,
+    const scalar reach
+)
+{
+    const scalar path =
+        b.velocity.norm()*dt + 0.5*b.acceleration.norm()*sqr(dt);
+    hardSphere::Box box;
+    box.include(b.position);
+    box.grow(max(b.radius, b.wallRadius) + reach*path);
+    need.include(box);
+}
+
+} // End namespace trajectoryCollisionDetail
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
