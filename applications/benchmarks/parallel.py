@@ -36,10 +36,18 @@ Figures, per step (from the end of the first step to the end of the last):
   bytes        most bytes one rank sent in a step (positions, copies and
                their histories)
   replicated   steps the halo check rejected (resolved replicated)
+  twin         the serial case run twice at once, side by side (two
+               processes, as two ranks run on the two cores): what the
+               machine's shared memory and caches cost a rank, whatever
+               the model does; the busiest rank on 2 ranks against it
 Each case runs --repeat times and the fastest run counts (single runs
 scatter by +-30 % on a shared virtual machine); the runs go in rounds,
-every case once a round, so that a drift of the machine's speed during
-the script reaches all rows alike.
+every case once a round (every other round in the reverse order), so
+that a drift of the machine's speed during the script reaches all rows
+alike. The machine's speed also drifts within minutes (by 30 % within an
+hour on the test machine), so the fastest runs of two cases can come
+from different rounds: a second table gives the ratios of each round's
+own runs (busiest / serial, x none), their median and range.
 
 Then a projection to 16 .. 1024 ranks of a 1e6-parcel scene of the same
 kind (not run; needs the 4-rank rows): see project().
@@ -50,6 +58,7 @@ import math
 import os
 import sys
 import tempfile
+import threading
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
@@ -73,12 +82,13 @@ def mean(values):
     return sum(values)/len(values) if values else float("nan")
 
 
-def prepare(model, n, steps, parcels, L, nProcs, factor, work):
+def prepare(model, n, steps, parcels, L, nProcs, factor, work, tag=""):
     name, coeffs = MODELS[model]
     cells = max(1, int(round(L/dilute.CELL)))
     dt = dilute.DT*factor
     case = tc.BoxCase(
-        os.path.join(work, "N%d_%s_np%d_x%g" % (n, model, nProcs, factor)), size=(L, L, L),
+        os.path.join(work, "N%d_%s_np%d_x%g%s" % (n, model, nProcs, factor, tag)),
+        size=(L, L, L),
         cells=(cells, cells, cells), deltaT=dt, endTime=steps*dt,
         writeInterval=10*steps + 1000, collisionModel=name, coeffs=coeffs,
         patchInteraction=dilute.REBOUND)
@@ -107,6 +117,23 @@ def measure(case):
                    bytesMax=mean(col("bytesMax")), replicated=sum(col("replicated")),
                    steps=len(rows))
     return row
+
+
+def measureTwins(twins):
+    """One run of each of the twin serial cases, at the same time: their
+    figures averaged."""
+    rows = [None]*len(twins)
+
+    def run(k):
+        rows[k] = measure(twins[k])
+    threads = [threading.Thread(target=run, args=(k,)) for k in range(len(twins))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    if any(r is None for r in rows):
+        raise RuntimeError("a twin serial run failed (see its log)")
+    return {key: mean([r[key] for r in rows]) for key in ("solver", "meanMax")}
 
 
 def effectiveWidth(copiesPerOwn, L):
@@ -191,12 +218,29 @@ def main():
             for model in models:
                 cases[(factor, ranks, model)] = prepare(model, n, args.steps, parcels, L,
                                                         ranks, factor, args.work)
+    # The serial case twice side by side (with 2 ranks or more, on a
+    # machine of 2 cores or more)
+    twins = {}
+    if 1 in args.ranks and any(r > 1 for r in args.ranks) and (os.cpu_count() or 1) > 1:
+        for factor in args.factors:
+            twins[factor] = [prepare("trajectory", n, args.steps, parcels, L, 1, factor,
+                                     args.work, "_twin%d" % k) for k in range(2)]
     best = {}
-    for _ in range(args.repeat):
-        for key, case in cases.items():
+    bestTwins = {}
+    runs = {key: [] for key in cases}       # every round's row of each case
+    order = list(cases.items())
+    for k in range(args.repeat):
+        # every other round in the reverse order: a steady drift of the
+        # machine's speed then reaches the two runs of a ratio alike
+        for key, case in (order if k % 2 == 0 else order[::-1]):
             row = measure(case)
+            runs[key].append(row)
             if key not in best or row["solver"] < best[key]["solver"]:
                 best[key] = row
+        for factor, pair in twins.items():
+            row = measureTwins(pair)
+            if factor not in bestTwins or row["solver"] < bestTwins[factor]["solver"]:
+                bestTwins[factor] = row
 
     serialCost = {}
     for factor in args.factors:
@@ -218,6 +262,45 @@ def main():
                          1e3*r["solver"], 1e3*none["solver"], r["solver"]/none["solver"],
                          own, copies, copies/own, r["bytesMax"] if ranks > 1 else 0,
                          r["replicated"] if ranks > 1 else 0, r["steps"]), flush=True)
+
+    # The ratios of each round's runs (minutes apart at most, where the
+    # fastest runs of two cases may come from different rounds)
+    print()
+    print("Ratios within each round (%d rounds): median, and the range" % args.repeat)
+    print()
+    print("| step | ranks | busiest / serial: median | range | x none: median | range |")
+    print("|---|---:|---:|---|---:|---|")
+    for factor in args.factors:
+        serialRuns = runs.get((factor, 1, "trajectory"))
+        for ranks in args.ranks:
+            if ranks == 1:
+                continue
+            traj = runs[(factor, ranks, "trajectory")]
+            none = runs[(factor, ranks, "none")]
+            busiest = sorted(t["meanMax"]/s["meanMax"] for t, s in zip(traj, serialRuns)) \
+                if serialRuns else []
+            xnone = sorted(t["solver"]/o["solver"] for t, o in zip(traj, none))
+            median = lambda v: v[len(v)//2] if len(v) % 2 else 0.5*(v[len(v)//2 - 1] + v[len(v)//2])  # noqa: E731
+            print("| %g d | %d | %s | %s | %.2f | %.2f - %.2f |"
+                  % (0.1*factor, ranks,
+                     "%.2f" % median(busiest) if busiest else "-",
+                     "%.2f - %.2f" % (busiest[0], busiest[-1]) if busiest else "-",
+                     median(xnone), xnone[0], xnone[-1]), flush=True)
+
+    if bestTwins:
+        print()
+        print("The serial case alone and with a twin alongside (the same case run at the same "
+              "time, on the other core): the model's CPU per step")
+        print()
+        print("| step | serial alone [ms/step] | with a twin alongside [ms/step] | slowdown "
+              "| 2 ranks: busiest / serial with a twin |")
+        print("|---|---:|---:|---:|---:|")
+        for factor, twin in bestTwins.items():
+            alone = best[(factor, 1, "trajectory")]["meanMax"]
+            two = best.get((factor, 2, "trajectory"))
+            print("| %g d | %.1f | %.1f | %.2f | %s |"
+                  % (0.1*factor, 1e3*alone, 1e3*twin["meanMax"], twin["meanMax"]/alone,
+                     "%.2f" % (two["meanMax"]/twin["meanMax"]) if two else "-"), flush=True)
 
     for factor, cost in serialCost.items():
         s = vmax*dilute.DT*factor
