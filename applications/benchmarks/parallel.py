@@ -36,6 +36,14 @@ Figures, per step (from the end of the first step to the end of the last):
   bytes        most bytes one rank sent in a step (positions, copies and
                their histories)
   replicated   steps the halo check rejected (resolved replicated)
+  same core    on 2 ranks, each rank against the serial run on its core:
+               the two ranks are bound to the cores (rank r to core r)
+               and the serial case runs once on each core (taskset) in
+               every round; the larger of the two ratios. The cores of a
+               virtual machine need not be alike: on the test machine one
+               ran the serial model up to a third slower than the other,
+               and which one changed within the hour. Only 2-rank runs are
+               bound: 4 ranks on 2 cores are left to the scheduler.
   twin         the serial case run twice at once, side by side (two
                processes, as two ranks run on the two cores): what the
                machine's shared memory and caches cost a rank, whatever
@@ -82,7 +90,7 @@ def mean(values):
     return sum(values)/len(values) if values else float("nan")
 
 
-def prepare(model, n, steps, parcels, L, nProcs, factor, work, tag=""):
+def prepare(model, n, steps, parcels, L, nProcs, factor, work, tag="", core=None):
     name, coeffs = MODELS[model]
     cells = max(1, int(round(L/dilute.CELL)))
     dt = dilute.DT*factor
@@ -92,6 +100,8 @@ def prepare(model, n, steps, parcels, L, nProcs, factor, work, tag=""):
         cells=(cells, cells, cells), deltaT=dt, endTime=steps*dt,
         writeInterval=10*steps + 1000, collisionModel=name, coeffs=coeffs,
         patchInteraction=dilute.REBOUND)
+    if core is not None:
+        case.launcher = ["taskset", "-c", str(core)]
     case.write(parcels)
     case.prepare()
     case.model = name
@@ -99,10 +109,26 @@ def prepare(model, n, steps, parcels, L, nProcs, factor, work, tag=""):
     return case
 
 
+#: Open MPI's binding of rank r to core r (2-rank runs)
+BOUND = {"OMPI_MCA_rmaps_base_mapping_policy": "core",
+         "OMPI_MCA_hwloc_base_binding_policy": "core"}
+
+
 def measure(case):
     """One run of a prepared case: its figures per step."""
     if case.nProcs > 1:
-        case.solveParallel(case.nProcs, method(case.nProcs), reconstruct=False)
+        bound = case.nProcs == 2 and (os.cpu_count() or 1) >= 2
+        saved = {k: os.environ.get(k) for k in BOUND}
+        if bound:
+            os.environ.update(BOUND)
+        try:
+            case.solveParallel(case.nProcs, method(case.nProcs), reconstruct=False)
+        finally:
+            for k, v in saved.items():
+                if v is None:
+                    os.environ.pop(k, None)
+                else:
+                    os.environ[k] = v
     else:
         case.solve()
     ex = [float(x) for x in dilute.EXEC.findall(case.log)]
@@ -116,6 +142,10 @@ def measure(case):
                    copiesMax=mean(col("copiesMax")), ownMax=mean(col("ownMax")),
                    bytesMax=mean(col("bytesMax")), replicated=sum(col("replicated")),
                    steps=len(rows))
+        if case.nProcs == 2:
+            # rank 0's figure is the master's (cpu), rank 1's the other one
+            row["rankMeans"] = [mean(col("cpu")),
+                                mean([r["cpuMin"] + r["cpuMax"] - r["cpu"] for r in rows])]
     return row
 
 
@@ -220,6 +250,13 @@ def main():
                                                         ranks, factor, args.work)
     # The serial case twice side by side (with 2 ranks or more, on a
     # machine of 2 cores or more)
+    # The serial case on each of two cores, for the 2-rank runs' ratios
+    onCore = {}
+    if 1 in args.ranks and 2 in args.ranks and (os.cpu_count() or 1) >= 2:
+        for factor in args.factors:
+            for core in (0, 1):
+                onCore[(factor, core)] = prepare("trajectory", n, args.steps, parcels, L, 1,
+                                                 factor, args.work, "_core%d" % core, core)
     twins = {}
     if 1 in args.ranks and any(r > 1 for r in args.ranks) and (os.cpu_count() or 1) > 1:
         for factor in args.factors:
@@ -227,8 +264,9 @@ def main():
                                      args.work, "_twin%d" % k) for k in range(2)]
     best = {}
     bestTwins = {}
-    runs = {key: [] for key in cases}       # every round's row of each case
-    order = list(cases.items())
+    order = list(cases.items()) + [((f, 1, "core%d" % c), case)
+                                   for (f, c), case in onCore.items()]
+    runs = {key: [] for key, _ in order}    # every round's row of each case
     for k in range(args.repeat):
         # every other round in the reverse order: a steady drift of the
         # machine's speed then reaches the two runs of a ratio alike
@@ -268,8 +306,9 @@ def main():
     print()
     print("Ratios within each round (%d rounds): median, and the range" % args.repeat)
     print()
-    print("| step | ranks | busiest / serial: median | range | x none: median | range |")
-    print("|---|---:|---:|---|---:|---|")
+    print("| step | ranks | busiest / serial: median | range | busiest / serial on its core: "
+          "median | range | x none: median | range |")
+    print("|---|---:|---:|---|---:|---|---:|---|")
     for factor in args.factors:
         serialRuns = runs.get((factor, 1, "trajectory"))
         for ranks in args.ranks:
@@ -280,12 +319,25 @@ def main():
             busiest = sorted(t["meanMax"]/s["meanMax"] for t, s in zip(traj, serialRuns)) \
                 if serialRuns else []
             xnone = sorted(t["solver"]/o["solver"] for t, o in zip(traj, none))
+            same = []
+            if ranks == 2 and (factor, 0) in onCore:
+                c0, c1 = runs[(factor, 1, "core0")], runs[(factor, 1, "core1")]
+                same = sorted(max(t["rankMeans"][0]/a["meanMax"], t["rankMeans"][1]/b["meanMax"])
+                              for t, a, b in zip(traj, c0, c1))
             median = lambda v: v[len(v)//2] if len(v) % 2 else 0.5*(v[len(v)//2 - 1] + v[len(v)//2])  # noqa: E731
-            print("| %g d | %d | %s | %s | %.2f | %.2f - %.2f |"
+            print("| %g d | %d | %s | %s | %s | %s | %.2f | %.2f - %.2f |"
                   % (0.1*factor, ranks,
                      "%.2f" % median(busiest) if busiest else "-",
                      "%.2f - %.2f" % (busiest[0], busiest[-1]) if busiest else "-",
+                     "%.2f" % median(same) if same else "-",
+                     "%.2f - %.2f" % (same[0], same[-1]) if same else "-",
                      median(xnone), xnone[0], xnone[-1]), flush=True)
+    if onCore:
+        print()
+        print("The serial case on each core, fastest run [ms/step]: "
+              + ", ".join("%g d: %.1f / %.1f" % (0.1*f, 1e3*best[(f, 1, "core0")]["meanMax"],
+                                                  1e3*best[(f, 1, "core1")]["meanMax"])
+                          for f in args.factors if (f, 0) in onCore))
 
     if bestTwins:
         print()

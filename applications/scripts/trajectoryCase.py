@@ -102,6 +102,7 @@ class BoxCase:
         self.symmetry = symmetry
         self.maxDeltaT = deltaT * 20  # DPMFoam: adjustable steps up to this
         self.startFrom = "startTime"
+        self.launcher = []         # the serial solver's command prefix (e.g. taskset)
         self.log = ""
         self.runTime = None
 
@@ -349,7 +350,7 @@ cloudFunctions {{}}
 
     def solve(self, check=True):
         t0 = _time.time()
-        rc, self.log = self._run([self.solver], self.solver, check=check)
+        rc, self.log = self._run(self.launcher + [self.solver], self.solver, check=check)
         self.runTime = _time.time() - t0
         return rc
 
