@@ -47,10 +47,16 @@ struct packedHistory
 static const scalar haloMargin = 1.5;
 static const scalar pathFloor = 0.7;
 
+//- A body's path in the step at a speed, with its acceleration
+inline scalar pathAt(const scalar speed, const hardSphere::Body& b, const scalar dt)
+{
+    return speed*dt + 0.5*b.acceleration.norm()*sqr(dt);
+}
+
 //- A body's path in the step at the speed and acceleration of its start
 inline scalar startPath(const hardSphere::Body& b, const scalar dt)
 {
-    return b.velocity.norm()*dt + 0.5*b.acceleration.norm()*sqr(dt);
+    return pathAt(b.velocity.norm(), b, dt);
 }
 
 //- How far a body may travel in the step, as the halo allows (and at
@@ -585,7 +591,7 @@ Foam::label Foam::trajectoryCollisionDetail::haloFaults
         {
             speed = max(speed, scalar(local.of(i)[e].velocity.norm()));
         }
-        return speed*dt + 0.5*bodies[i].acceleration.norm()*sqr(dt);
+        return pathAt(speed, bodies[i], dt);
     };
 
     // The farthest one went: within the halo's allowance? (One without
@@ -598,7 +604,7 @@ Foam::label Foam::trajectoryCollisionDetail::haloFaults
         if (!h.own[e.body]) continue;
         const hardSphere::Body& b = bodies[e.body];
         const scalar speed = max(b.velocity.norm(), scalar(e.velocity.norm()));
-        travel = max(travel, speed*dt + 0.5*b.acceleration.norm()*sqr(dt));
+        travel = max(travel, pathAt(speed, b, dt));
     }
     // And no two parcels on two processors met that the halo did not hold
     // together
