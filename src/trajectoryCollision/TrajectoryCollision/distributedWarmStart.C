@@ -175,10 +175,11 @@ void Foam::trajectoryCollisionDetail::distributedWarmStart::forward
         forAll(sentTo, q)
         {
             const std::vector<hardSphere::BodyId>& sent = sentTo[q];
+            if (sent.empty()) continue;
             for (const hardSphere::BodyId& id : sent) idsTo[q].push_back({id});
             for (const hardSphere::CarriedContact& c : theirs)
             {
-                if (!sent.empty() && involves(c, sent)) contactsTo[q].push_back({c});
+                if (involves(c, sent)) contactsTo[q].push_back({c});
             }
         }
     }

@@ -382,38 +382,42 @@ bool Foam::trajectoryRestart::writeData(Ostream& os) const
         centres.append(r.faceCentre);
     };
 
-    // Written before the first step (no step has taken them): as read
-    for (label i = 0; !loaded_ && i < nRecords<packedContact>(read_); ++i)
+    if (!loaded_)
     {
-        append(unpack<packedContact>(read_, i));
+        // Written before the first step (no step has taken them): as read
+        for (label i = 0; i < nRecords<packedContact>(read_); ++i)
+        {
+            append(unpack<packedContact>(read_, i));
+        }
     }
-
-    std::vector<hardSphere::BodyId> mine;
-    local_(mine);
-    std::sort(mine.begin(), mine.end());
-    const std::vector<hardSphere::WallFace>& held = resolver_.walls();
-    for (const hardSphere::CarriedContact& c : resolver_.carried().entries())
+    else
     {
-        if (!loaded_) break;
-        if (!std::binary_search(mine.begin(), mine.end(), c.key.first))
+        std::vector<hardSphere::BodyId> mine;
+        local_(mine);
+        std::sort(mine.begin(), mine.end());
+        const std::vector<hardSphere::WallFace>& held = resolver_.walls();
+        for (const hardSphere::CarriedContact& c : resolver_.carried().entries())
         {
-            continue;   // another processor's parcel, or one gone
+            if (!std::binary_search(mine.begin(), mine.end(), c.key.first))
+            {
+                continue;   // another processor's parcel, or one gone
+            }
+            const hardSphere::ContactKey& k = c.key;
+            const hardSphere::WallFace* face =
+                k.wall() ? trajectoryWallFaces::heldFace(held, label(k.face)) : nullptr;
+            if (k.wall() && !face)
+            {
+                continue;   // (not held: not touched in the last step)
+            }
+            append
+            ({
+                label(k.first.origin), label(k.first.index),
+                label(k.second.origin), label(k.second.index),
+                label(k.face), label(k.image),
+                c.normalImpulse, toFoam(c.tangentImpulse),
+                face ? toFoam(face->centre) : vector(Zero)
+            });
         }
-        const hardSphere::ContactKey& k = c.key;
-        const hardSphere::WallFace* face =
-            k.wall() ? trajectoryWallFaces::heldFace(held, label(k.face)) : nullptr;
-        if (k.wall() && !face)
-        {
-            continue;   // (not held: not touched in the last step)
-        }
-        append
-        ({
-            label(k.first.origin), label(k.first.index),
-            label(k.second.origin), label(k.second.index),
-            label(k.face), label(k.image),
-            c.normalImpulse, toFoam(c.tangentImpulse),
-            face ? toFoam(face->centre) : vector(Zero)
-        });
     }
 
     // Every digit of the impulses: the restart's warm start is exact
