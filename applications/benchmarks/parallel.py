@@ -64,6 +64,7 @@ kind (not run; needs the 4-rank rows): see project().
 import argparse
 import math
 import os
+import statistics
 import sys
 import tempfile
 import threading
@@ -248,8 +249,6 @@ def main():
             for model in models:
                 cases[(factor, ranks, model)] = prepare(model, n, args.steps, parcels, L,
                                                         ranks, factor, args.work)
-    # The serial case twice side by side (with 2 ranks or more, on a
-    # machine of 2 cores or more)
     # The serial case on each of two cores, for the 2-rank runs' ratios
     onCore = {}
     if 1 in args.ranks and 2 in args.ranks and (os.cpu_count() or 1) >= 2:
@@ -257,6 +256,8 @@ def main():
             for core in (0, 1):
                 onCore[(factor, core)] = prepare("trajectory", n, args.steps, parcels, L, 1,
                                                  factor, args.work, "_core%d" % core, core)
+    # The serial case twice side by side (with 2 ranks or more, on a
+    # machine of 2 cores or more)
     twins = {}
     if 1 in args.ranks and any(r > 1 for r in args.ranks) and (os.cpu_count() or 1) > 1:
         for factor in args.factors:
@@ -324,14 +325,13 @@ def main():
                 c0, c1 = runs[(factor, 1, "core0")], runs[(factor, 1, "core1")]
                 same = sorted(max(t["rankMeans"][0]/a["meanMax"], t["rankMeans"][1]/b["meanMax"])
                               for t, a, b in zip(traj, c0, c1))
-            median = lambda v: v[len(v)//2] if len(v) % 2 else 0.5*(v[len(v)//2 - 1] + v[len(v)//2])  # noqa: E731
             print("| %g d | %d | %s | %s | %s | %s | %.2f | %.2f - %.2f |"
                   % (0.1*factor, ranks,
-                     "%.2f" % median(busiest) if busiest else "-",
+                     "%.2f" % statistics.median(busiest) if busiest else "-",
                      "%.2f - %.2f" % (busiest[0], busiest[-1]) if busiest else "-",
-                     "%.2f" % median(same) if same else "-",
+                     "%.2f" % statistics.median(same) if same else "-",
                      "%.2f - %.2f" % (same[0], same[-1]) if same else "-",
-                     median(xnone), xnone[0], xnone[-1]), flush=True)
+                     statistics.median(xnone), xnone[0], xnone[-1]), flush=True)
     if onCore:
         print()
         print("The serial case on each core, fastest run [ms/step]: "
