@@ -24,6 +24,7 @@
 // from the speeds the step reached).
 #pragma once
 
+#include "arrayRoom.hpp"
 #include "stepTypes.hpp"
 
 #include <algorithm>
@@ -124,7 +125,7 @@ inline long taintedOwnBodies
 )
 {
     constexpr double never = std::numeric_limits<double>::infinity();
-    taint.assign(n, never);
+    assignWithRoom(taint, n, never);
 
     // Copies: from their first difference with their owners; own bodies:
     // from the owners' events with them that this resolver did not see

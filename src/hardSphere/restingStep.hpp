@@ -8,6 +8,7 @@
 // velocity changes moves straight with it for the step.
 #pragma once
 
+#include "arrayRoom.hpp"
 #include "restingContacts.hpp"
 #include "stepScene.hpp"
 #include "warmStart.hpp"
@@ -138,7 +139,7 @@ class RestingStep
     void inNetworks(int n)
     {
         std::vector<int>& root = root_;
-        root.resize(n);
+        resizeWithRoom(root, n);
         for (int i = 0; i < n; ++i) root[i] = i;
         auto find = [&](int i)
         {
@@ -152,7 +153,7 @@ class RestingStep
             if (a != b) root[std::max(a, b)] = std::min(a, b);
         }
         std::vector<int>& index = networkIndex_;
-        index.assign(n, -1);
+        assignWithRoom(index, n, -1);
         std::vector<int> network(contacts_.size());
         int nNetworks = 0;
         for (std::size_t m = 0; m < contacts_.size(); ++m)
@@ -171,15 +172,15 @@ class RestingStep
             found_[next[network[m]]++] = contacts_[m];
         }
         contacts_.swap(found_);
-        bodyNetwork_.assign(n, -1);
+        assignWithRoom(bodyNetwork_, n, -1);
         for (const RestingContact& c : contacts_)
         {
             const int k = index[find(c.body)];
             bodyNetwork_[c.body] = k;
             if (!c.wall()) bodyNetwork_[c.partner] = k;
         }
-        begin_.assign(n, 0);
-        end_.assign(n, 0);
+        assignWithRoom(begin_, n, 0);
+        assignWithRoom(end_, n, 0);
         for (int m = int(contacts_.size()) - 1; m >= 0; --m)
         {
             begin_[contacts_[m].body] = m;
@@ -334,8 +335,8 @@ public:
         // then laid out by rank)
         const int n = scene_.states.size();
         contacts_.clear();
-        begin_.assign(n, 0);
-        end_.assign(n, 0);
+        assignWithRoom(begin_, n, 0);
+        assignWithRoom(end_, n, 0);
         for (int i = 0; i < n; ++i)
         {
             begin_[i] = contacts_.size();

@@ -43,6 +43,7 @@
 // in time order, with no re-prediction.
 #pragma once
 
+#include "arrayRoom.hpp"
 #include "contactPrediction.hpp"
 #include "eventClusters.hpp"
 #include "eventQueue.hpp"
@@ -96,7 +97,7 @@ private:
     {
         const int n = bodies.size();
         scene_.setRanks(bodies);
-        scene_.states.resize(n);
+        resizeWithRoom(scene_.states, n);
         for (int i = 0; i < n; ++i)
         {
             try
@@ -230,7 +231,7 @@ private:
     {
         const int n = scene_.states.size();
         std::vector<int>& start = rankStart_;
-        start.assign(n + 1, 0);
+        assignWithRoom(start, n + 1, 0);
         for (const Event& e : events) ++start[scene_.rank[e.body] + 1];
         for (int r = 0; r < n; ++r) start[r + 1] += start[r];
         sorted_.resize(events.size());
@@ -241,7 +242,7 @@ private:
     void finish(const std::vector<Body>& bodies, std::vector<BodyOutcome>& outcomes) const
     {
         const int n = bodies.size();
-        outcomes.resize(n);
+        resizeWithRoom(outcomes, n);
         for (int i = 0; i < n; ++i)
         {
             const BodyState& s = scene_.states[i];

@@ -4,6 +4,7 @@
 // resting contacts) read and change it.
 #pragma once
 
+#include "arrayRoom.hpp"
 #include "bodyState.hpp"
 #include "collisionRules.hpp"
 #include "inputCheck.hpp"
@@ -72,10 +73,10 @@ struct StepScene
         for (int i = 0; same && i < n; ++i) same = rankedIds_[i] == bodies[i].id;
         if (same) return;
 
-        rankedIds_.resize(n);
+        resizeWithRoom(rankedIds_, n);
         for (int i = 0; i < n; ++i) rankedIds_[i] = bodies[i].id;
         byRank = orderOfIdentities(rankedIds_);
-        rank.resize(n);
+        resizeWithRoom(rank, n);
         for (int r = 0; r < n; ++r) rank[byRank[r]] = r;
     }
 
@@ -260,7 +261,7 @@ struct StepScene
     void buildBodyGrid(const std::vector<Body>& bodies)
     {
         extent = Box();
-        paths.resize(states.size());
+        resizeWithRoom(paths, states.size());
         for (int i = 0; i < int(states.size()); ++i)
         {
             paths[i] = sweptBox(i);

@@ -22,6 +22,7 @@
 // query sees: a rare very fast sphere costs O(N) once, never a miss.
 #pragma once
 
+#include "arrayRoom.hpp"
 #include "inputCheck.hpp"
 
 #include <algorithm>
@@ -380,13 +381,13 @@ public:
             if (item < int(movedCellsOf_.size())) movedCellsOf_[item].clear();
         }
         movedItems_.clear();
-        movedCellsOf_.resize(n);
-        movedSinceBuild_.assign(n, 0);
-        oversized_.assign(n, 0);
+        resizeWithRoom(movedCellsOf_, n);
+        assignWithRoom(movedSinceBuild_, n, 0);
+        assignWithRoom(oversized_, n, 0);
         oversizedItems_.clear();
-        stamp_.assign(n, 0);
+        assignWithRoom(stamp_, n, 0u);
         currentStamp_ = 0;
-        boxes_.resize(n);
+        resizeWithRoom(boxes_, n);
         for (int item = 0; item < n; ++item)
         {
             boxes_[item] = withRoundOff(boxes[item]);
@@ -395,12 +396,12 @@ public:
         // Counting sort of the items by cell: the small ones by the cell of
         // their lower corner, the others over every cell they overlap
         const long nCells = nx_*ny_*nz_;
-        cellStart_.assign(nCells + 1, 0);
-        movedCell_.assign(nCells, 0);
-        smallStart_.assign(singleCell_ ? nCells + 1 : 1, 0);
-        smallCell_.assign(n, -1);
+        assignWithRoom(cellStart_, nCells + 1, 0);
+        assignWithRoom(movedCell_, nCells, 0);
+        assignWithRoom(smallStart_, singleCell_ ? nCells + 1 : 1, 0);
+        assignWithRoom(smallCell_, n, -1);
         std::vector<Range>& ranges = ranges_;
-        ranges.resize(n);
+        resizeWithRoom(ranges, n);
         smallReach_ = Vector::Zero();
         for (int item = 0; item < n; ++item)
         {
@@ -433,8 +434,8 @@ public:
         {
             smallStart_[c] += smallStart_[c - 1];
         }
-        cellItems_.resize(cellStart_.back());
-        smallEntries_.resize(smallStart_.back());
+        resizeWithRoom(cellItems_, cellStart_.back());
+        resizeWithRoom(smallEntries_, smallStart_.back());
         std::vector<int>& fill = fill_;
         fill.assign(cellStart_.begin(), cellStart_.end() - 1);
         std::vector<int>& smallFill = smallFill_;

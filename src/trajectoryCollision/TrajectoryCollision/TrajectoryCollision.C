@@ -8,6 +8,7 @@
 #include "parcelExchange.H"
 #include "cloudOrder.H"
 #include "foamEigen.H"
+#include "arrayRoom.hpp"
 #include "globalMeshData.H"
 #include "globalIndexAndTransform.H"
 #include "Pstream.H"
@@ -148,7 +149,7 @@ Foam::scalar Foam::TrajectoryCollision<CloudType>::parcelBodies
     CloudType& cloud,
     const scalar dt,
     std::vector<hardSphere::Body>& bodies,
-    vectorField& a,
+    std::vector<vector>& a,
     std::vector<parcelType*>& local
 ) const
 {
@@ -164,10 +165,10 @@ Foam::scalar Foam::TrajectoryCollision<CloudType>::parcelBodies
     // Their collision force and torque are zeroed here, in the one pass
     // over the cloud; only the parcels the step changes are visited again
     // (through their pointers), to set them.
-    bodies.resize(cloud.size());
-    tets_.resize(cloud.size());
-    a.setSize(cloud.size());
-    local.resize(cloud.size());
+    hardSphere::resizeWithRoom(bodies, cloud.size());
+    hardSphere::resizeWithRoom(tets_, cloud.size());
+    hardSphere::resizeWithRoom(a, cloud.size());
+    hardSphere::resizeWithRoom(local, cloud.size());
     scalar maxKick = 0;
     scalar minScale = GREAT, maxScale = -GREAT;     // d_p/d of the parcels
     label n = 0;

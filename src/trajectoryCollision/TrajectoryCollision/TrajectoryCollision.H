@@ -283,6 +283,13 @@ class TrajectoryCollision
         mutable std::vector<hardSphere::BodyOutcome> outcomes_;
         mutable std::vector<hardSphere::WallImpact> impacts_;
 
+        //- The step's parcels (in the cloud's order), their accelerations
+        //  and the index of each one's body in bodies_ (members, like the
+        //  bodies: a step allocates nothing once the arrays have grown)
+        mutable std::vector<parcelType*> parcels_;
+        mutable std::vector<vector> accelerations_;
+        mutable std::vector<label> bodyOf_;
+
         //- Each parcel's tet and barycentric coordinates, noted by
         //  parcelBodies for its positions (parcelPositions)
         mutable std::vector<std::pair<tetIndices, barycentric>> tets_;
@@ -340,7 +347,7 @@ class TrajectoryCollision
             CloudType& cloud,
             const scalar dt,
             std::vector<hardSphere::Body>& bodies,
-            vectorField& a,
+            std::vector<vector>& a,
             std::vector<parcelType*>& local
         ) const;
 
@@ -402,7 +409,7 @@ class TrajectoryCollision
         (
             const scalar dt,
             const label nMine,
-            labelList& bodyOf
+            std::vector<label>& bodyOf
         ) const;
 
         //- Every processor resolves every parcel of bodies_ (the first
@@ -417,7 +424,7 @@ class TrajectoryCollision
         (
             const scalar dt,
             const label nMine,
-            labelList& bodyOf,
+            std::vector<label>& bodyOf,
             hardSphere::StepStatistics& stats,
             parallelFigures& figures
         ) const;
@@ -427,8 +434,8 @@ class TrajectoryCollision
         void handBack
         (
             const std::vector<parcelType*>& local,
-            const vectorField& a,
-            const labelList& bodyOf,
+            const std::vector<vector>& a,
+            const std::vector<label>& bodyOf,
             const scalar dt
         ) const;
 

@@ -13,6 +13,7 @@ Description
 #include "haloExchange.H"
 #include "cloudOrder.H"
 #include "foamEigen.H"
+#include "arrayRoom.hpp"
 #include "Pstream.H"
 
 #include <numeric>
@@ -139,7 +140,7 @@ Foam::TrajectoryCollision<CloudType>::resolveReplicated
 (
     const scalar dt,
     const label nMine,
-    labelList& bodyOf
+    std::vector<label>& bodyOf
 ) const
 {
     using namespace trajectoryCollisionDetail;
@@ -149,11 +150,8 @@ Foam::TrajectoryCollision<CloudType>::resolveReplicated
     // orders by identity where order matters.
     warmStarts_.gather(resolver_.carried());
     const label myStart = gatherBodies(bodies_, nMine);
-    bodyOf.setSize(nMine);
-    forAll(bodyOf, k)
-    {
-        bodyOf[k] = myStart + k;
-    }
+    hardSphere::resizeWithRoom(bodyOf, nMine);
+    std::iota(bodyOf.begin(), bodyOf.end(), myStart);
     return resolveShared(dt);
 }
 
@@ -181,7 +179,7 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
 (
     const scalar dt,
     const label nMine,
-    labelList& bodyOf,
+    std::vector<label>& bodyOf,
     hardSphere::StepStatistics& stats,
     parallelFigures& figures
 ) const
@@ -247,7 +245,8 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
     {
         warmStarts_.keepOwn(resolver_.carried(), resolver_, bodies_, outcomes_, nMine);
     }
-    bodyOf = identity(nMine);       // the own bodies come first, in order
+    hardSphere::resizeWithRoom(bodyOf, nMine);  // the own bodies come first,
+    std::iota(bodyOf.begin(), bodyOf.end(), 0);  // in order
     return true;
 }
 
@@ -256,8 +255,8 @@ template<class CloudType>
 void Foam::TrajectoryCollision<CloudType>::handBack
 (
     const std::vector<parcelType*>& local,
-    const vectorField& a,
-    const labelList& bodyOf,
+    const std::vector<vector>& a,
+    const std::vector<label>& bodyOf,
     const scalar dt
 ) const
 {
@@ -270,7 +269,7 @@ void Foam::TrajectoryCollision<CloudType>::handBack
     // step). A free parcel: f = m a, its exact parabola. One the step
     // changed, with displacement D and final velocity v:
     //   f = 2 m (v - D/dt)/dt,  U = 2 D/dt - v
-    forAll(a, k)
+    for (std::size_t k = 0; k < a.size(); ++k)
     {
         const hardSphere::BodyOutcome& out = outcomes_[bodyOf[k]];
         parcelType& p = *local[k];
@@ -353,10 +352,9 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
         sorted_ = true;
     }
 
-    vectorField a;
-    std::vector<parcelType*> local;
-    scalar maxKick = parcelBodies(cloud, dt, bodies_, a, local);
-    const label nMine = local.size();
+    scalar maxKick =
+        parcelBodies(cloud, dt, bodies_, accelerations_, parcels_);
+    const label nMine = parcels_.size();
 
     // A restart's carried contacts, to the processors of their parcels
     if (restart_.valid() && !restart_->loaded())
@@ -379,7 +377,7 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
     // whole step
     parallelFigures figures;
     figures.parallel = Pstream::parRun();
-    labelList bodyOf;
+    std::vector<label>& bodyOf = bodyOf_;
     hardSphere::StepStatistics stats;
     const bool tryHalo = figures.parallel && coeffs_.halo && haloPause_ == 0;
     haloPause_ = max(haloPause_ - 1, label(0));
@@ -391,7 +389,7 @@ void Foam::TrajectoryCollision<CloudType>::resolveStep() const
     accumulateErosion(figures.halo);
 
     // Hand the outcome to the two half-steps through f
-    handBack(local, a, bodyOf, dt);
+    handBack(parcels_, accelerations_, bodyOf, dt);
 
     // Its work: its CPU time less the time in its exchanges (there it also
     // waits for the slowest processor)

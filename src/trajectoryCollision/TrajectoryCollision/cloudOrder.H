@@ -6,7 +6,8 @@ Description
     The cloud reordered by cell, in its list and in memory: each parcel is
     replaced by a copy, the copies allocated in cell order, so that large
     clouds are read with the mesh in order (the model's packing and the
-    stock tracking). Results change by no more than round-off.
+    stock tracking). A cloud already in cell order is left as it is.
+    Results change by no more than round-off.
 
 SourceFiles
     cloudOrderTemplates.C

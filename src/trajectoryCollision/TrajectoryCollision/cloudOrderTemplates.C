@@ -14,12 +14,22 @@ void Foam::trajectoryCollisionDetail::sortCloud(CloudType& cloud)
 {
     typedef typename CloudType::parcelType parcelType;
 
-    // Counting sort of the parcels by cell
+    // Counting sort of the parcels by cell. A cloud already in cell order
+    // (as decomposePar and the previous reordering leave it) is left as
+    // it is: its parcels were allocated in its order.
     const label nCells = cloud.mesh().nCells();
     labelList start(nCells + 1, Zero);
+    bool inOrder = true;
+    label previous = -1;
     for (const parcelType& p : cloud)
     {
         ++start[p.cell() + 1];
+        inOrder = inOrder && p.cell() >= previous;
+        previous = p.cell();
+    }
+    if (inOrder)
+    {
+        return;
     }
     for (label c = 0; c < nCells; ++c)
     {

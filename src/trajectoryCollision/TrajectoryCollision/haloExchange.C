@@ -5,6 +5,7 @@
 
 #include "haloExchange.H"
 #include "foamEigen.H"
+#include "arrayRoom.hpp"
 #include "Pstream.H"
 #include "PstreamBuffers.H"
 #include "PstreamReduceOps.H"
@@ -454,7 +455,7 @@ void appendCopies
     {
         n += nRecords<packedParcel>(received[proci]);
     }
-    bodies.resize(n);
+    hardSphere::resizeWithRoom(bodies, n);
     h.own.assign(n, 0);
     std::fill(h.own.begin(), h.own.begin() + nMine, 1);
     h.receivedFrom.setSize(Pstream::nProcs());

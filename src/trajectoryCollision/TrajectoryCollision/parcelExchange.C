@@ -5,6 +5,7 @@
 
 #include "parcelExchange.H"
 #include "foamEigen.H"
+#include "arrayRoom.hpp"
 #include "Pstream.H"
 #include "PstreamReduceOps.H"
 #include "PstreamBuffers.H"
@@ -155,7 +156,7 @@ Foam::label Foam::trajectoryCollisionDetail::gatherBodies
         {
             total += nRecords<packedParcel>(q);
         }
-        bodies.reserve(total);
+        hardSphere::makeRoom(bodies, total);
     }
     label myStart = 0;
     forAll(allPacked, proci)
