@@ -75,7 +75,7 @@ struct StepScene
 
         resizeWithRoom(rankedIds_, n);
         for (int i = 0; i < n; ++i) rankedIds_[i] = bodies[i].id;
-        byRank = orderOfIdentities(rankedIds_);
+        orderOfIdentities(rankedIds_, byRank, identityWork_);
         resizeWithRoom(rank, n);
         for (int r = 0; r < n; ++r) rank[byRank[r]] = r;
     }
@@ -86,8 +86,31 @@ struct StepScene
     //  comparison sort.
     static std::vector<int> orderOfIdentities(const std::vector<BodyId>& ids)
     {
-        const int n = ids.size();
+        std::vector<int> order;
+        IdentityOrderWork work;
+        orderOfIdentities(ids, order, work);
+        return order;
+    }
+
+    //- Work arrays of orderOfIdentities, kept to reuse their memory
+    struct IdentityOrderWork
+    {
         std::vector<std::int64_t> origins;
+        std::vector<std::uint64_t> key, sortedKey;
+        std::vector<int> sorted, count;
+    };
+
+    //- The same, into order, with the work arrays given
+    static void orderOfIdentities
+    (
+        const std::vector<BodyId>& ids,
+        std::vector<int>& order,
+        IdentityOrderWork& work
+    )
+    {
+        const int n = ids.size();
+        std::vector<std::int64_t>& origins = work.origins;
+        origins.clear();
         std::int64_t minIndex = 0, maxIndex = 0;
         for (const BodyId& id : ids)
         {
@@ -100,15 +123,19 @@ struct StepScene
         auto bitsOf = [](std::uint64_t v) { int b = 0; while (v) { ++b; v >>= 1; } return b; };
         const int indexBits = bitsOf(std::uint64_t(maxIndex));
         const int keyBits = indexBits + bitsOf(origins.size());
-        std::vector<int> order(n);
+        resizeWithRoom(order, n);
         if (minIndex < 0 || keyBits > 63)
         {
             for (int i = 0; i < n; ++i) order[i] = i;
             std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return ids[a] < ids[b]; });
-            return order;
+            return;
         }
-        std::vector<std::uint64_t> key(n), sortedKey(n);
-        std::vector<int> sorted(n);
+        std::vector<std::uint64_t>& key = work.key;
+        std::vector<std::uint64_t>& sortedKey = work.sortedKey;
+        std::vector<int>& sorted = work.sorted;
+        resizeWithRoom(key, n);
+        resizeWithRoom(sortedKey, n);
+        resizeWithRoom(sorted, n);
         for (int i = 0; i < n; ++i)
         {
             const std::uint64_t o =
@@ -119,7 +146,8 @@ struct StepScene
         // Least significant digit first, 11 bits a pass (stable: equal
         // keys keep the order of their indices)
         constexpr int digitBits = 11, radix = 1 << digitBits;
-        std::vector<int> count(radix + 1);
+        std::vector<int>& count = work.count;
+        count.resize(radix + 1);
         for (int shift = 0; shift < keyBits; shift += digitBits)
         {
             std::fill(count.begin(), count.end(), 0);
@@ -134,7 +162,6 @@ struct StepScene
             key.swap(sortedKey);
             order.swap(sorted);
         }
-        return order;
     }
 
     //- Is body j after body i in the order of identities?
@@ -281,6 +308,7 @@ struct StepScene
 private:
     //- The identities the ranks were computed from, in their places
     std::vector<BodyId> rankedIds_;
+    IdentityOrderWork identityWork_;
 
     double cellSizeFor(const std::vector<Body>& bodies) const
     {
