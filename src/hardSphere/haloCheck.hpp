@@ -45,13 +45,20 @@ struct BodyHistories
     static BodyHistories of(const std::vector<HistoryEntry>& log, int n)
     {
         BodyHistories h;
-        h.begin.assign(n + 1, 0);
-        for (const HistoryEntry& e : log) ++h.begin[e.body + 1];
-        for (int i = 0; i < n; ++i) h.begin[i + 1] += h.begin[i];
-        h.entries.resize(log.size());
-        std::vector<int> next(h.begin.begin(), h.begin.end() - 1);
-        for (const HistoryEntry& e : log) h.entries[next[e.body]++] = e;
+        h.sort(log, n);
         return h;
+    }
+
+    //- The same, into this one (its memory reused)
+    void sort(const std::vector<HistoryEntry>& log, int n)
+    {
+        assignWithRoom(begin, n + 1, 0);
+        for (const HistoryEntry& e : log) ++begin[e.body + 1];
+        for (int i = 0; i < n; ++i) begin[i + 1] += begin[i];
+        resizeWithRoom(entries, log.size());
+        for (const HistoryEntry& e : log) entries[begin[e.body]++] = e;
+        for (int i = n; i > 0; --i) begin[i] = begin[i - 1];    // back to
+        begin[0] = 0;                                           // the starts
     }
 
     int size(int i) const { return begin[i + 1] - begin[i]; }

@@ -214,6 +214,7 @@ SourceFiles
 #include "trajectoryRestart.H"
 #include "tetTriangles.H"
 #include "distributedWarmStart.H"
+#include "haloExchange.H"
 #include "stepResolver.hpp"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -289,6 +290,9 @@ class TrajectoryCollision
         mutable std::vector<parcelType*> parcels_;
         mutable std::vector<vector> accelerations_;
         mutable std::vector<label> bodyOf_;
+
+        //- What a decomposed step works in (haloExchange.H)
+        mutable trajectoryCollisionDetail::haloWork haloWork_;
 
         //- Each parcel's tet and barycentric coordinates, noted by
         //  parcelBodies for its positions (parcelPositions)

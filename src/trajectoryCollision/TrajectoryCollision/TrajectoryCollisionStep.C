@@ -197,15 +197,14 @@ bool Foam::TrajectoryCollision<CloudType>::resolveHalo
     // The resting impulses carried to the next step, as they were, for a
     // step the check rejects
     const hardSphere::WarmStartCache carried(resolver_.carried());
-    std::vector<hardSphere::HistoryEntry> log;
-    resolver_.observe(&h.own, &log);
+    resolver_.observe(&h.own, &haloWork_.log);
     const ownWallNeed own{h.ownWallNeed, nMine};
     stats = resolveCovered(dt, false, nullptr, &carried, &own);
     resolver_.observe(nullptr, nullptr);
 
     label tainted = 0;
     const label faults =
-        haloFaults(h, bodies_, resolver_.bodiesByIdentity(), log, dt, tainted);
+        haloFaults(h, bodies_, resolver_.bodiesByIdentity(), haloWork_, dt, tainted);
 
     // Resting contacts are solved network by network: here, those whose
     // parcels are all own (and whose carried impulses are here: every

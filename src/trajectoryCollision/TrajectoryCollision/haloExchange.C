@@ -517,13 +517,15 @@ Foam::label Foam::trajectoryCollisionDetail::haloFaults
     haloStep& h,
     const std::vector<hardSphere::Body>& bodies,
     const std::vector<int>& byIdentity,
-    const std::vector<hardSphere::HistoryEntry>& log,
+    haloWork& work,
     const scalar dt,
     label& tainted
 )
 {
     const int n = bodies.size();
-    const hardSphere::BodyHistories local = hardSphere::BodyHistories::of(log, n);
+    const std::vector<hardSphere::HistoryEntry>& log = work.log;
+    work.histories.sort(log, n);
+    const hardSphere::BodyHistories& local = work.histories;
 
     // The histories of the own parcels copied elsewhere, to where they went:
     // per parcel its number of entries (labels), then all entries
@@ -576,11 +578,10 @@ Foam::label Foam::trajectoryCollisionDetail::haloFaults
         }
     }
 
-    std::vector<double> taint;
     tainted = hardSphere::taintedOwnBodies
     (
         log, local, n, [&](int i) { return bodies[i].id; }, byIdentity,
-        h.own, owners, dt, taint
+        h.own, owners, dt, work.taint
     );
 
     // How far an own parcel went at most: at the fastest of its speeds in

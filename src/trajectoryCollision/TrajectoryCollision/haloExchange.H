@@ -85,6 +85,16 @@ struct haloStep
     label bytesSent = 0;
 };
 
+//- What a decomposed step works in, kept from step to step (a member of
+//  the model) to reuse its memory: the resolver's log of the step's
+//  events, that log by body, the bodies' taint
+struct haloWork
+{
+    std::vector<hardSphere::HistoryEntry> log;
+    hardSphere::BodyHistories histories;
+    std::vector<double> taint;
+};
+
 //- Is x within H of box along every axis? (An empty box, of no parcels,
 //  has lower above upper at the largest scalar: nothing is near it.)
 inline bool nearBox(const hardSphere::Vector& x, const hardSphere::Box& box, const scalar H)
@@ -106,8 +116,9 @@ void buildHalo
     haloStep& h
 );
 
-//- After the step of bodies (the halo's, resolved; byIdentity: their
-//  indices in the order of their identities): is the decomposed step the
+//- After the step of bodies (the halo's, resolved, its events in
+//  work.log; byIdentity: their indices in the order of their
+//  identities): is the decomposed step the
 //  whole scene's step? Sends the histories of the copies to where they
 //  were copied, checks the copies received, and the speeds reached
 //  (reach) and the parcels sped up beyond their allowance. Returns the
@@ -120,7 +131,7 @@ label haloFaults
     haloStep& h,
     const std::vector<hardSphere::Body>& bodies,
     const std::vector<int>& byIdentity,
-    const std::vector<hardSphere::HistoryEntry>& log,
+    haloWork& work,
     const scalar dt,
     label& tainted
 );

@@ -217,7 +217,11 @@ Foam::trajectoryCollisionDetail::exchangeRecords
 )
 {
     exchangeTime timing;
-    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    // One set of buffers for all these exchanges, kept from call to call
+    // (cleared, their memory kept): fresh ones would be allocated and
+    // touched anew in every exchange of every step
+    static PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    buffers.clear();
     bytes = 0;
     forAll(toProc, proci)
     {
@@ -235,6 +239,7 @@ Foam::trajectoryCollisionDetail::exchangeRecords
         UIPstream is(proci, buffers);
         is >> received[proci].scalars >> received[proci].labels;
     }
+    buffers.clear();        // all read
     return received;
 }
 
