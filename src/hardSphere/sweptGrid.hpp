@@ -437,8 +437,10 @@ public:
         resizeWithRoom(cellItems_, cellStart_.back());
         resizeWithRoom(smallEntries_, smallStart_.back());
         std::vector<int>& fill = fill_;
+        makeRoom(fill, cellStart_.size() - 1);
         fill.assign(cellStart_.begin(), cellStart_.end() - 1);
         std::vector<int>& smallFill = smallFill_;
+        makeRoom(smallFill, smallStart_.size() - 1);
         smallFill.assign(smallStart_.begin(), smallStart_.end() - 1);
         for (int item = 0; item < n; ++item)
         {

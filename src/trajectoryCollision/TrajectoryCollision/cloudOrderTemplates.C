@@ -15,8 +15,8 @@ void Foam::trajectoryCollisionDetail::sortCloud(CloudType& cloud)
     typedef typename CloudType::parcelType parcelType;
 
     // Counting sort of the parcels by cell. A cloud already in cell order
-    // (as decomposePar and the previous reordering leave it) is left as
-    // it is: its parcels were allocated in its order.
+    // (as decomposePar writes each processor's) is left as it is: its
+    // parcels were allocated in its order when read.
     const label nCells = cloud.mesh().nCells();
     labelList start(nCells + 1, Zero);
     bool inOrder = true;
