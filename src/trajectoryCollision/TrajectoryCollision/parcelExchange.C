@@ -218,10 +218,9 @@ Foam::trajectoryCollisionDetail::exchangeRecords
 {
     exchangeTime timing;
     // One set of buffers for all these exchanges, kept from call to call
-    // (cleared, their memory kept): fresh ones would be allocated and
-    // touched anew in every exchange of every step
+    // (cleared once read, their memory kept): fresh ones would be
+    // allocated and touched anew in every exchange of every step
     static PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
-    buffers.clear();
     bytes = 0;
     forAll(toProc, proci)
     {
@@ -239,7 +238,7 @@ Foam::trajectoryCollisionDetail::exchangeRecords
         UIPstream is(proci, buffers);
         is >> received[proci].scalars >> received[proci].labels;
     }
-    buffers.clear();        // all read
+    buffers.clear();        // all read: empty for the next call
     return received;
 }
 
