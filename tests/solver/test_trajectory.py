@@ -15,6 +15,7 @@ import tempfile
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "applications", "scripts"))
 sys.path.insert(0, HERE)
 
@@ -101,6 +102,41 @@ class HeadOn(SolverTest):
             self.assertAlmostEqual(a2.x[0], x1 + u1 * dt, delta=1e-12)
             rows = read_collisions(case)
             self.assertEqual(rows[-1]["sumPair"], 1)   # one pair collision in all
+
+    def test_caseDictsInclude(self):
+        """The copyable etc/caseDicts/trajectoryCoeffs, included as README
+        shows and overridden: it parses, the override wins (u' from e = 0.5,
+        not the file's 0.9), and the file's values are the model's defaults
+        (the start-up lines of a run with the file equal those of a run
+        with e and mu alone)."""
+        dt, e, v = 1e-4, 0.5, 1.0
+        r = 0.001
+        p1 = Parcel((0.05 - r - 0.25 * v * dt, 0.05, 0.05), (v, 0, 0), d=2 * r)
+        p2 = Parcel((0.05 + r + 0.25 * v * dt, 0.05, 0.05), (-v, 0, 0), d=2 * r)
+        include = os.path.join(ROOT, "etc", "caseDicts", "trajectoryCoeffs")
+        self.assertTrue(os.path.isfile(include))
+        logs = {}
+        for name, withInclude in (("included", True), ("plain", False)):
+            case = self.case("caseDicts_" + name, deltaT=dt, endTime=dt,
+                             coeffs={"e": e, "mu": 0.3})
+            case.write([p1, p2])
+            props = os.path.join(case.path, "constant", "kinematicCloudProperties")
+            text = open(props).read()
+            if withInclude:
+                head = "trajectoryCoeffs\n{\n"
+                self.assertIn(head, text)
+                text = text.replace(head, head + '    #include "$TRAJECTORY_COLLISION_DIR'
+                                    '/etc/caseDicts/trajectoryCoeffs"\n', 1)
+                open(props, "w").write(text)
+            case.prepare()
+            case.solve()
+            a, b = case.states()[dt]
+            self.assertAlmostEqual(a.U[0], -e * v, delta=1e-9 * v)
+            self.assertAlmostEqual(b.U[0], e * v, delta=1e-9 * v)
+            logs[name] = [line.strip() for line in case.log.splitlines()
+                          if line.strip().startswith("trajectory") and "cpu" not in line]
+        self.assertTrue(logs["plain"])
+        self.assertEqual(logs["included"], logs["plain"])
 
 
 class ObliquePairs(SolverTest):
