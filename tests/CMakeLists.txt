@@ -142,3 +142,10 @@ add_test(NAME foamVersions.namesOfOurOwn
         ${CMAKE_BINARY_DIR}/foamVersions)
 set_tests_properties(foamVersions.namesOfOurOwn PROPERTIES
     LABELS "foamVersions" TIMEOUT 1800)
+
+# The documentation check: figures name their commands, links resolve,
+# pages speak of the software only (tests/docs/checkDocs.py)
+find_package(Python3 COMPONENTS Interpreter)
+add_test(NAME docs.checkDocs
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/checkDocs.py)
+set_tests_properties(docs.checkDocs PROPERTIES LABELS "docs")

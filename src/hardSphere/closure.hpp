@@ -4,7 +4,7 @@
 // (ends in rolling) regimes (Crowe, Sommerfeld & Tsuji, "Multiphase Flows
 // with Droplets and Particles", section on inter-particle collisions).
 //
-// Conventions (DESIGN.md section 3):
+// Conventions (doc/theory.md, "The collision closure"):
 //   n   unit contact normal pointing from sphere 1 to sphere 2
 //   G0  = u1 - u2, relative velocity of the centres; approach: n.G0 > 0
 //   Gc  = G0 + r1 w1 x n + r2 w2 x n, relative velocity of the contact point

@@ -17,7 +17,7 @@ ROWS = [
      "centre at r within 1e-3 r, never below the floor, events per step bounded, resting solutions the energy guard changed"),
     ("collapse3", "2. Inelastic collapse: 3 in a row, e = 0.05 (TC rule 1e-9 s, cap 200)",
      "bounded events, no NaN, no overlap > 1e-6 r, kinetic energy never rises, guard counted"),
-    ("column20", "2. Column of 20 spheres settling, e = 0.5, gravity (TC rule 1e-7 s)",
+    ("column20", "3. Column of 20 spheres settling, e = 0.5, gravity (TC rule 1e-7 s)",
      "bounded events, no overlap > 1e-6 r, mechanical energy never rises, stack height, resting solutions the energy guard changed"),
     ("extreme_e1_mu0", "4. Extremes: e = 1, mu = 0", "finite, momentum conserved (relative)"),
     ("extreme_e0_mu10", "4. Extremes: e = 0, mu = 10", "finite, momentum conserved (relative)"),
@@ -26,7 +26,7 @@ ROWS = [
     ("extreme_fast_1e3", "4. Extremes: 1e3 m/s, 100 diameters per step", "finite, momentum conserved (relative)"),
     ("overlap1000", "5. 1000 spheres injected at random, overlapping",
      "energy never rises, no speed above the initial maximum, overlaps gone after 0.02 s"),
-    ("dt_convergence", "6. Time-step convergence: 60 spheres under gravity, dt/1,2,4,8 vs dt/32",
+    ("dt_convergence", "7. Time-step convergence: 120 spheres under gravity, walls, dt/1,2,4,8 vs dt/32",
      "the same end state at every dt (RMS end-position difference, in d)"),
 ]
 
@@ -48,15 +48,15 @@ def main():
     print("|---|---|---|")
     for key, case, checked in ROWS:
         print("| %s | %s | %s |" % (case, checked, results.get(key, "(not run)").replace(" ", ", ")))
-    print("| 5. Two spheres 50% overlapping, approaching / separating | collide at once with the "
+    print("| 6. Two spheres 50% overlapping, approaching / separating | collide at once with the "
           "overlap-clearing e (approaching), left alone (separating), no teleporting, apart "
           "within 1 ms | exact (1e-12) |")
     with open(os.path.join(HERE, "test_badInput.py")) as f:
         badCases = sum(line.lstrip().startswith("def test_") for line in f)
-    print("| 7. Bad dictionaries (tests/solver/test_badInput.py) | fatal error naming the keyword, "
+    print("| 8. Bad dictionaries (tests/solver/test_badInput.py) | fatal error naming the keyword, "
           "no time directory written | %d cases |" % badCases)
     print()
-    print("8. Bounce series: a sphere dropped on the floor, the first bounce 8 steps long "
+    print("9. Bounce series: a sphere dropped on the floor, the first bounce 8 steps long "
           "(BounceSeries): when it comes to rest against the exact end of its series (in "
           "first-bounce periods; the written states are 4 steps apart), the rebound speeds "
           "against u0 e^n and the free fall against the parabola (each in units of its "

@@ -146,7 +146,7 @@ class ParcelCooling(unittest.TestCase):
         cls.T0 = meanSquare(particles)
         parcels, Lp = cooling_scene(cls.N, cls.PER, seed=12, T0=cls.T0)
         assert abs(Lp - L) < 1e-15
-        # Haff (DESIGN.md section 7), for the output times only
+        # Haff (doc/theory.md, "Closed forms the tests use"), for the output times only
         nu = cls.N * math.pi / 6 * D ** 3 / L ** 3
         g0 = (1 - nu / 2) / (1 - nu) ** 3
         tau = math.sqrt(math.pi) * D / (4 * (1 - cls.E ** 2) * nu * g0 * math.sqrt(cls.T0 / 3))

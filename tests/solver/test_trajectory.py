@@ -29,7 +29,7 @@ CENTRE = (0.05, 0.05, 0.05)
 
 
 def closure(p1, p2, n, e, f, beta0=0.0):
-    """Independent implementation of DESIGN.md section 3 (n from 1 to 2),
+    """Independent implementation of doc/theory.md, "The collision closure" (n from 1 to 2),
     with Walton's tangential restitution beta0 of the sticking regime (the
     tangential contact velocity ends at -beta0 of itself).
     Returns (u1, u2, w1, w2, regime)."""
@@ -225,7 +225,7 @@ def floorImpacts(angles, v, r, dt, spacing):
 
 
 class WallAngles(SolverTest):
-    """Spheres hitting the floor at 5..85 degrees: DESIGN.md section 7."""
+    """Spheres hitting the floor at 5..85 degrees: the closed forms of doc/theory.md."""
 
     def test_closedForms(self):
         dt, v, r, e, f = 1e-4, 2.0, 0.001, 0.8, 0.25

@@ -3,7 +3,7 @@ Foam): the edge and the corner of a box-shaped obstacle, and a non-convex
 (L-shaped) floor face of a hand-written polyMesh.
 
 Expected states come from the wall limit of the closure written here
-(DESIGN.md sections 3 and 5, the sphere against a resting wall with the
+(doc/theory.md, "The collision closure" and "Walls", the sphere against a resting wall with the
 contact normal from the centre to the touching point), independent of the
 code under test. Tolerances: 1e-9 relative on velocities (ASCII states with
 17 digits), 1e-12 m on positions.

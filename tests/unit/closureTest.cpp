@@ -1,5 +1,5 @@
 // Analytic checks of the closure: head-on impacts, oblique wall impacts
-// against the closed forms of DESIGN.md section 7, spinning spheres.
+// against the closed forms of doc/theory.md ("Closed forms the tests use"), spinning spheres.
 #include "testSupport.hpp"
 
 #include <gtest/gtest.h>

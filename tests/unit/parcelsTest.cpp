@@ -36,7 +36,7 @@ TEST(Parcels, SingleParticlesKeepTheirRestitutionExactly)
 
 TEST(Parcels, EqualParcelsScaleByTheirDiameterRatio)
 {
-    // 1 - e_p^2 = (d_p/d)(1 - e^2), d_p/d = n^(1/3) (DESIGN.md 6a)
+    // 1 - e_p^2 = (d_p/d)(1 - e^2), d_p/d = n^(1/3) (doc/theory.md, "Parcels")
     const double r = 1e-3, m = 4e-6, e = 0.9;
     for (double n : {0.5, 2.0, 8.0, 27.0, 100.0})
     {
