@@ -388,7 +388,8 @@ def plots(results):
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(os.path.join(DOC, "errors.png"), dpi=110)
+    if not NOPAIR:     # without pairCollision the plot compares nothing
+        fig.savefig(os.path.join(DOC, "errors.png"), dpi=110)
     plt.close(fig)
 
 

@@ -154,6 +154,20 @@ def timeDirs(case):
     return sorted(out)
 
 
+def cpuAt(path, time):
+    """The solver's ExecutionTime at the end of the first step that reaches
+    time (None if the log ends before)."""
+    t = None
+    if not os.path.isfile(path):
+        return None
+    for line in open(path, errors="replace"):
+        if line.startswith("Time = "):
+            t = float(line.split()[2])
+        elif line.startswith("ExecutionTime") and t is not None and t >= time - 1e-9:
+            return float(line.split()[2])
+    return None
+
+
 def readLog(path):
     """Cloud report after each step: list of dict(t, added, mIn, mSys, nEsc, mEsc)
     and the last ExecutionTime / ClockTime."""
@@ -457,6 +471,7 @@ def main():
                 sandWindow=mSand, parcelsWindow=nSand, sandRate=mdotSand,
                 airRate=mAir, loading=mdotSand / mAir,
                 cpuFlow=cpuF, clockFlow=clockF, cpu=cpu, clock=clock,
+                cpuFirst=cpuAt(os.path.join(case, "log.DPMFoam"), SOI + 0.02),
                 steps=nSteps, pIterations=pIt, pSolver=pressureSolver(case),
                 impacts=float(impacts.sum()) if impacts is not None else None,
                 impactsWindow=float(impactsWin.sum()) if impactsWin is not None else None,
@@ -703,8 +718,11 @@ def collect(args):
              "| variant | end time [s] | window [s] | sand injected, window / whole run [kg] "
              "| eroded / sand, Finnie [kg/kg] | Oka [kg/kg] | E/CRC [kg/kg] "
              "| peak Finnie [kg/m2 per kg] at theta, wall | DPMFoam sand stage CPU / wall [s] "
+             "| sand stage CPU, first 0.02 s of sand [s] (x trajectory) "
              "| flow stage CPU / wall [s] | collisions since SOI (pair / wall) | note |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+        ref = [s.get("cpuFirst") for s in S if s["variant"] == "trajectory"]
+        ref = ref[0] if ref and ref[0] else None
         for s in S:
             f = s["models"].get("finnie")
             peak = "-" if not f else "%s at %.0f deg, %s" % (
@@ -718,11 +736,14 @@ def collect(args):
                 coll = "not reported"
             win = "%g-%g" % (s["t0"], s["endTime"]) if s["window"].startswith("steady") else \
                 "%g-%g (whole run)" % (s["t0"], s["endTime"])
-            L.append("| %s | %g | %s | %s / %s | %s | %s | %s | %s | %s / %s | %s / %s | %s | %s |"
+            first = s.get("cpuFirst")
+            firstCol = "-" if first is None else "%s (%.2fx)" % (fmt(first, 4), first / ref) \
+                if ref else fmt(first, 4)
+            L.append("| %s | %g | %s | %s / %s | %s | %s | %s | %s | %s / %s | %s | %s / %s | %s | %s |"
                      % (s["variant"], s["endTime"], win, fmt(s["sandWindow"]),
                         fmt(s["sandInjected"]), fmt(mratio(s, "finnie")),
                         fmt(mratio(s, "oka")), fmt(mratio(s, "ecrc")), peak,
-                        fmt(s["cpu"], 4), fmt(s["clock"], 4),
+                        fmt(s["cpu"], 4), fmt(s["clock"], 4), firstCol,
                         fmt(s["cpuFlow"], 4), fmt(s["clockFlow"], 4), coll,
                         NOTES.get(s["variant"], "")))
         L.append("")
