@@ -11,7 +11,8 @@ A page (default: doc/validation.md) includes a generated page between
 
 This script replaces what lies between the two lines with the generated
 page as it is now: its title line dropped, its relative links and images
-rewritten to point from the including page. With --check it changes
+rewritten to point from the including page, its headings one level
+down. With --check it changes
 nothing and exits 1 when a block differs from its page (what the
 documentation check of the test suite runs).
 """
@@ -44,6 +45,8 @@ def body(included, including):
         lines = f.read().rstrip("\n").split("\n")
     while lines and (lines[0].startswith("# ") or not lines[0].strip()):
         lines.pop(0)
+    # its sections become subsections of the including page's section
+    lines = ["#" + l if re.match(r"^#{1,5} ", l) else l for l in lines]
     text = "\n".join(lines)
     return rebase(text, os.path.dirname(os.path.join(ROOT, included)),
                   os.path.dirname(os.path.join(ROOT, including)))
