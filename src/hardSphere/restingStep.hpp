@@ -2,14 +2,15 @@
 // rest at the start of a step (touching, or closing within it, approaching
 // slower than the resting speed; a wall contact pressed on by the
 // acceleration only if its bounce series would end within the step), their
-// solution together (restingContacts.hpp) on the velocities the step's
-// acceleration gives, v + a dt, started from the impulses they carried in
-// the previous step (warmStart.hpp), and what it leaves: a body whose
+// solution network by network (restingNetworks.hpp, restingContacts.hpp)
+// on the velocities v + a dt, started from the impulses carried from the
+// previous step (warmStart.hpp), and what it leaves: a body whose
 // velocity changes moves straight with it for the step.
 #pragma once
 
 #include "arrayRoom.hpp"
 #include "restingContacts.hpp"
+#include "restingNetworks.hpp"
 #include "stepScene.hpp"
 #include "warmStart.hpp"
 
@@ -34,41 +35,10 @@ class RestingStep
     void find(int i)
     {
         const BodyState& a = scene_.states[i];
-        const double speed = scene_.settings->restingSpeed;
-        const double reach = speed*scene_.dt;
+        const double reach = scene_.settings->restingSpeed*scene_.dt;
         Box near;
         near.include(a.position);
         near.grow(a.reach() + reach);
-
-        // Contact c of i with a partner at d from i's centre (the partner's
-        // centre, or the nearest point of a wall face), touching when
-        // |d| = radii, the partner moving with v: resting if its gap is
-        // within reach and it approaches no faster than the resting speed
-        // (faster: an impact, a collision). The most approach the solution
-        // allows then:
-        // a gap may close within the step (a speculative contact, as
-        // Box2D's), an overlap is cleared within the step by a separation
-        // never faster than the contact approached (no energy added).
-        auto consider = [&]
-        (
-            const Vector& d,
-            double radii,
-            const Vector& v,
-            RestingContact c
-        )
-        {
-            const double distance = d.norm();
-            const double gap = distance - radii;
-            if (!(distance > 0) || gap > reach) return;
-            c.body = i;
-            c.normal = d/distance;
-            const double approach = c.normal.dot(a.sphere.velocity - v);
-            if (approach > speed) return;
-            if (c.wall() && !restsWithinStep(a, c, gap, v)) return;
-            c.targetApproach = gap > 0 ? gap/scene_.dt
-              : approach > 0 ? -std::min(-gap/scene_.dt, approach) : 0.0;
-            contacts_.push_back(c);
-        };
 
         scene_.queryImages(near, [&](int j, int k)
         {
@@ -80,6 +50,7 @@ class RestingStep
             c.friction = scene_.settings->pairLaw.friction;
             consider
             (
+                i,
                 b.position + scene_.shifts[k] - a.position,
                 a.sphere.radius + b.sphere.radius,
                 b.sphere.velocity,
@@ -97,12 +68,47 @@ class RestingStep
             c.friction = scene_.settings->wallLaws.at(face.law).friction;
             consider
             (
+                i,
                 closestPointOnFace(face, a.position) - a.position,
                 a.wallRadius,
                 face.velocity,
                 c
             );
         });
+    }
+
+    //- Contact c of body i with a partner at d from i's centre (the
+    //  partner's centre, or the nearest point of a wall face), touching
+    //  when |d| = radii, the partner moving with v: resting if its gap is
+    //  within reach and it approaches no faster than the resting speed
+    //  (faster: an impact, a collision). The most approach the solution
+    //  allows then: a gap may close within the step (a speculative
+    //  contact, as Box2D's), an overlap is cleared within the step by a
+    //  separation never faster than the contact approached (no energy
+    //  added).
+    void consider
+    (
+        int i,
+        const Vector& d,
+        double radii,
+        const Vector& v,
+        RestingContact c
+    )
+    {
+        const BodyState& a = scene_.states[i];
+        const double speed = scene_.settings->restingSpeed;
+        const double reach = speed*scene_.dt;
+        const double distance = d.norm();
+        const double gap = distance - radii;
+        if (!(distance > 0) || gap > reach) return;
+        c.body = i;
+        c.normal = d/distance;
+        const double approach = c.normal.dot(a.sphere.velocity - v);
+        if (approach > speed) return;
+        if (c.wall() && !restsWithinStep(a, c, gap, v)) return;
+        c.targetApproach = gap > 0 ? gap/scene_.dt
+          : approach > 0 ? -std::min(-gap/scene_.dt, approach) : 0.0;
+        contacts_.push_back(c);
     }
 
     //- Does a wall contact (c, its gap, the wall moving with v) belong to
@@ -131,57 +137,11 @@ class RestingStep
         return landing + rules::seriesDuration(impact, e, A, scene_.restingFloor, scene_.dt) <= scene_.dt;
     }
 
-    //- The contacts (in the sweeps' order, body by body by rank) put in
-    //  their networks (joined by pair contacts; a wall contact with its
-    //  body), each network's in that order, the networks in the order of
-    //  their first contact; networkStart_ their ranges, begin_ and end_
-    //  the bodies' contacts anew
+    //- The contacts put in their networks (RestingNetworks::group), begin_
+    //  and end_ the bodies' contacts anew
     void inNetworks(int n)
     {
-        std::vector<int>& root = root_;
-        resizeWithRoom(root, n);
-        for (int i = 0; i < n; ++i) root[i] = i;
-        auto find = [&](int i)
-        {
-            while (root[i] != i) { root[i] = root[root[i]]; i = root[i]; }
-            return i;
-        };
-        for (const RestingContact& c : contacts_)
-        {
-            if (c.wall()) continue;
-            const int a = find(c.body), b = find(c.partner);
-            if (a != b) root[std::max(a, b)] = std::min(a, b);
-        }
-        std::vector<int>& index = networkIndex_;
-        assignWithRoom(index, n, -1);
-        std::vector<int>& network = contactNetwork_;
-        resizeWithRoom(network, contacts_.size());
-        int nNetworks = 0;
-        for (std::size_t m = 0; m < contacts_.size(); ++m)
-        {
-            const int r = find(contacts_[m].body);
-            if (index[r] < 0) index[r] = nNetworks++;
-            network[m] = index[r];
-        }
-        assignWithRoom(networkStart_, nNetworks + 1, 0);
-        for (const int k : network) ++networkStart_[k + 1];
-        for (int k = 0; k < nNetworks; ++k) networkStart_[k + 1] += networkStart_[k];
-        std::vector<int>& next = networkNext_;
-        resizeWithRoom(next, nNetworks);
-        std::copy(networkStart_.begin(), networkStart_.begin() + nNetworks, next.begin());
-        resizeWithRoom(found_, contacts_.size());
-        for (std::size_t m = 0; m < contacts_.size(); ++m)
-        {
-            found_[next[network[m]]++] = contacts_[m];
-        }
-        contacts_.swap(found_);
-        assignWithRoom(bodyNetwork_, n, -1);
-        for (const RestingContact& c : contacts_)
-        {
-            const int k = index[find(c.body)];
-            bodyNetwork_[c.body] = k;
-            if (!c.wall()) bodyNetwork_[c.partner] = k;
-        }
+        networks_.group(contacts_, n, found_);
         assignWithRoom(begin_, n, 0);
         assignWithRoom(end_, n, 0);
         for (int m = int(contacts_.size()) - 1; m >= 0; --m)
@@ -194,18 +154,16 @@ class RestingStep
         }
     }
 
-    std::vector<int> root_, networkIndex_, networkStart_;   //!< (inNetworks)
-    std::vector<int> contactNetwork_, networkNext_;         //!< (inNetworks)
+    RestingNetworks networks_;
     detail::GuardWork guardWork_;       //!< the energy guard's memory
     std::vector<std::pair<int, int>> pairs_;    //!< (pairs)
-    std::vector<int> bodyNetwork_;      //!< each body's network, -1: none
 
     //- Network k's bodies: does it hold a counted one (StepScene::counted:
     //  a halo's own), an uncounted one (a copy)?
     std::pair<bool, bool> countedIn(int k) const
     {
         bool counted = false, uncounted = false;
-        for (int m = networkStart_[k]; m < networkStart_[k + 1]; ++m)
+        for (int m = networks_.first(k); m < networks_.last(k); ++m)
         {
             const RestingContact& c = contacts_[m];
             for (const int i : {c.body, c.wall() ? c.body : c.partner})
@@ -230,7 +188,7 @@ public:
         begin_.clear();
         end_.clear();
         contacts_.clear();
-        bodyNetwork_.clear();
+        networks_.clear();
         if (!on) cache_.clear();
     }
 
@@ -238,7 +196,7 @@ public:
     //  contact)
     int networkOf(int i) const
     {
-        return i < int(bodyNetwork_.size()) ? bodyNetwork_[i] : -1;
+        return networks_.networkOf(i);
     }
 
     //- The pairs (body, partner) of the step's resting contacts (valid
@@ -334,13 +292,24 @@ public:
             s.startVelocity = s.sphere.velocity;
             s.sphere.velocity += scene_.dt*s.acceleration;
         }
-        // Body by body in the order of their identities, each body's
-        // contacts in an order of the partners' identities (pairs by rank
-        // and image, then walls by the faces' centres): the sweeps go in
-        // the same order however the bodies and faces came in
-        // (found in the order the bodies came in, near ones near in memory,
-        // then laid out by rank)
         const int n = scene_.states.size();
+        findAll(n);
+        cache_.warmStart(contacts_, scene_.states, scene_.faces);
+        inNetworks(n);
+        solveNetworks(stats);
+        cache_.carry(contacts_, scene_.states, scene_.faces);
+        return endVelocities();
+    }
+
+private:
+    //- The resting contacts of the n bodies: body by body in the order of
+    //  their identities, each body's contacts in an order of the partners'
+    //  identities (pairs by rank and image, then walls by the faces'
+    //  centres): the sweeps go in the same order however the bodies and
+    //  faces came in (found in the order the bodies came in, near ones near
+    //  in memory, then laid out by rank)
+    void findAll(int n)
+    {
         contacts_.clear();
         assignWithRoom(begin_, n, 0);
         assignWithRoom(end_, n, 0);
@@ -360,19 +329,22 @@ public:
             begin_[i] = first;
             end_[i] = contacts_.size();
         }
-        cache_.warmStart(contacts_, scene_.states, scene_.faces);
-        inNetworks(n);
+    }
+
+    //- Each network solved on its own; the statistics of the counted ones
+    //  (a halo's resolver: the networks with an own body; those with
+    //  copies too are not known whole here)
+    void solveNetworks(StepStatistics& stats)
+    {
         stats.restingContacts = 0;
         stats.restingSweeps = 0;
         stats.restingRedone = 0;
         stats.restingUnsolved = 0;
         stats.restingAcross = 0;
-        for (std::size_t k = 0; k + 1 < networkStart_.size(); ++k)
+        for (int k = 0; k < networks_.size(); ++k)
         {
-            // Counted (a halo's resolver: the networks with an own body;
-            // those with copies too are not known whole here)
             const std::pair<bool, bool> held = countedIn(k);
-            found_.assign(contacts_.begin() + networkStart_[k], contacts_.begin() + networkStart_[k + 1]);
+            found_.assign(contacts_.begin() + networks_.first(k), contacts_.begin() + networks_.last(k));
             const RestingSolution solution = solveRestingContacts
             (
                 found_,
@@ -382,7 +354,7 @@ public:
                 scene_.settings->restingSweeps,
                 &guardWork_
             );
-            std::copy(found_.begin(), found_.end(), contacts_.begin() + networkStart_[k]);
+            std::copy(found_.begin(), found_.end(), contacts_.begin() + networks_.first(k));
             if (!held.first) continue;
             stats.restingAcross += held.second;
             stats.restingContacts += solution.contacts;
@@ -391,10 +363,16 @@ public:
             stats.restingUnsolved += solution.unsolved;
             stats.energyDissipated += solution.energyDissipated;
         }
-        cache_.carry(contacts_, scene_.states, scene_.faces);
-        // (A velocity may change with no contact pressed at the end: by
-        // the round-off of impulses applied and taken back in the sweeps.
-        // Its path changes all the same.)
+    }
+
+    //- The bodies' velocities after the solution: a body whose velocity it
+    //  changed moves straight with it, the others keep their start
+    //  velocity; true if any changed.
+    //  (A velocity may change with no contact pressed at the end: by the
+    //  round-off of impulses applied and taken back in the sweeps. Its
+    //  path changes all the same.)
+    bool endVelocities()
+    {
         bool changed = false;
         for (BodyState& s : scene_.states)
         {
@@ -417,7 +395,6 @@ public:
         }
         return changed;
     }
-
 };
 
 } // namespace hardSphere

@@ -50,6 +50,7 @@
 #include "eventResolution.hpp"
 #include "restingStep.hpp"
 #include "stepScene.hpp"
+#include "stepStart.hpp"
 #include "stepTypes.hpp"
 
 #include <functional>
@@ -93,77 +94,6 @@ private:
     std::vector<HistoryEntry> history_;   //!< when none is asked for
     ContactPrediction predict_{scene_, resting_, queue_};
     EventResolution resolveEvent_{scene_, stats_, impacts_};
-
-    //- Check the step's input (naming the body at fault) and set the
-    //  bodies' states at its start
-    void start(const std::vector<Body>& bodies)
-    {
-        const int n = bodies.size();
-        scene_.setRanks(bodies);
-        resizeWithRoom(scene_.states, n);
-        for (int i = 0; i < n; ++i)
-        {
-            try
-            {
-                startBody(bodies[i], scene_.states[i]);
-            }
-            catch (const InputError& err)
-            {
-                throw InputError
-                (
-                    "body " + std::to_string(i) + " (id " + bodies[i].id.str()
-                  + "): " + err.what()
-                );
-            }
-        }
-    }
-
-    static void startBody(const Body& b, BodyState& s)
-    {
-        s.sphere.radius = b.radius;
-        s.wallRadius = b.wallRadius > 0 ? b.wallRadius : b.radius;
-        s.particles = b.particles;
-        s.viscosity = b.viscosity;
-        s.sphere.mass = b.mass;
-        s.sphere.velocity = b.velocity;
-        s.sphere.angularVelocity = b.angularVelocity;
-        checkSphere(s.sphere, "body");
-        requireFinite(b.position, "body position");
-        if (!(b.wallRadius >= 0) || !std::isfinite(b.wallRadius))
-        {
-            requirePositive(b.wallRadius, "body wall radius");
-        }
-        if (b.particles != 1)
-        {
-            requirePositive(b.particles, "body particles (nParticle)");
-        }
-        requireFinite(b.acceleration, "body acceleration");
-        s.acceleration = s.freeAcceleration = b.acceleration;
-        s.startVelocity = b.velocity;
-        s.motion = Motion::ballistic;
-        s.position = b.position;
-        s.id = b.id;
-        s.time = 0;
-        s.lastCollision = -1;
-        s.count = 0;
-        s.events = 0;
-    }
-
-    void checkSettings(double dt, const StepSettings& settings) const
-    {
-        requirePositive(dt, "time step");
-        checkLaw(settings.pairLaw);
-        for (const ContactLaw& law : settings.wallLaws) checkLaw(law);
-        for (const WallFace& f : scene_.faces)
-        {
-            if (f.law < 0 || f.law >= int(settings.wallLaws.size()))
-            {
-                throw InputError("wall face law index out of range");
-            }
-        }
-        requireNonNegative(settings.restingSpeed, "resting speed");
-        requireNonNegative(settings.restingOverlap, "resting overlap");
-    }
 
     //- After an event, the paths of its bodies change: predicted anew
     void repredict(int i)
@@ -346,7 +276,7 @@ public:
         const Share* share = nullptr
     )
     {
-        checkSettings(dt, settings);
+        checkStepSettings(dt, settings, scene_.faces);
         scene_.dt = dt;
         scene_.settings = &settings;
         scene_.restingFloor = rules::restingPrecision*settings.restingSpeed;
@@ -361,7 +291,7 @@ public:
             throw InputError("counted bodies: one flag per body needed");
         }
         queue_.reset(settings.ordered, &scene_.rank);
-        start(bodies);
+        startBodies(bodies, scene_);
 
         // This resolver's share of the start of the step: all, or a range
         const int n = bodies.size();

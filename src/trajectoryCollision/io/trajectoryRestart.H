@@ -40,6 +40,7 @@ Description
 
 SourceFiles
     trajectoryRestart.C
+    restartRouting.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -114,6 +115,17 @@ private:
 
     //- Have they gone to their parcels' processors (load)?
     bool loaded_ = false;
+
+
+    // Private Member Functions
+
+        //- Log the contacts carried (counted: by their first parcels'
+        //  directories) and dropped (their wall face not found), summed
+        void report(label counted, label dropped) const;
+
+        //- The contacts written: before the first step those read, as they
+        //  were, else the carried contacts of this processor's parcels
+        std::vector<trajectoryCollisionDetail::packedContact> written() const;
 
 
 public:

@@ -17,6 +17,7 @@ Description
 
 SourceFiles
     parcelExchange.C
+    processorReductions.C
 
 \*---------------------------------------------------------------------------*/
 

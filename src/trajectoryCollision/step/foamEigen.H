@@ -4,7 +4,8 @@
 
 Description
     Conversions between OpenFOAM's vector and the physics core's Eigen
-    vector (hardSphere::Vector), component by component.
+    vector (hardSphere::Vector), component by component, and of the core's
+    box to six scalars (lower, upper) as a box travels between processors.
 
 SourceFiles
     foamEigen.H (inline)
@@ -15,6 +16,7 @@ SourceFiles
 #define trajectoryCollisionFoamEigen_H
 
 #include "vector.H"
+#include "FixedList.H"
 #include "stepResolver.hpp"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -32,6 +34,31 @@ inline hardSphere::Vector toEigen(const vector& v)
 inline vector toFoam(const hardSphere::Vector& v)
 {
     return vector(v.x(), v.y(), v.z());
+}
+
+//- A box as it travels: lower, then upper corner
+typedef FixedList<scalar, 6> packedBox;
+
+inline packedBox pack(const hardSphere::Box& b)
+{
+    packedBox p;
+    for (int d = 0; d < 3; ++d)
+    {
+        p[d] = b.lower[d];
+        p[d + 3] = b.upper[d];
+    }
+    return p;
+}
+
+inline hardSphere::Box unpackBox(const packedBox& p)
+{
+    hardSphere::Box b;
+    for (int d = 0; d < 3; ++d)
+    {
+        b.lower[d] = p[d];
+        b.upper[d] = p[d + 3];
+    }
+    return b;
 }
 
 } // End namespace trajectoryCollisionDetail

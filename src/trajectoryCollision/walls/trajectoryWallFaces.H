@@ -27,6 +27,7 @@ Description
 
 SourceFiles
     trajectoryWallFaces.C
+    wallFaceRegion.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -81,6 +82,18 @@ class trajectoryWallFaces
 
 
     // Private Member Functions
+
+        //- This processor's faces of the wall patches (patch, law), with
+        //  their boxes and where they are
+        void readOwnFaces
+        (
+            const fvMesh& mesh,
+            const List<Pair<label>>& wallPatches
+        );
+
+        //- The faces' identities over the processors, and each
+        //  processor's box of faces
+        void numberFaces();
 
         //- The core's wall face of face i of patch pp (polygon: its points,
         //  counter-clockwise seen from the domain); a FatalError naming the

@@ -16,6 +16,7 @@ Description
 
 SourceFiles
     trajectoryCoeffs.C
+    trajectoryCoeffsLog.C
 
 \*---------------------------------------------------------------------------*/
 
