@@ -92,6 +92,91 @@ class EventResolution
         stats_->maxEventsOfOneBody = std::max(stats_->maxEventsOfOneBody, s.events);
     }
 
+    //- The law of a pair collision of a and b approaching at approach:
+    //  the pairs' law, its restitution scaled for parcels
+    //  (scaleRestitution) and wet (lubrication)
+    ContactLaw pairLaw(const BodyState& a, const BodyState& b, double approach) const
+    {
+        ContactLaw law = scene_.settings->pairLaw;
+        if (scene_.settings->scaleRestitution)
+        {
+            law.restitution = pairRestitution
+            (
+                law.restitution,
+                a.wallRadius, a.sphere.radius, a.sphere.mass, a.particles,
+                b.wallRadius, b.sphere.radius, b.sphere.mass, b.particles
+            );
+        }
+        if (law.lubrication > 0)
+        {
+            // the impacts of their particles (of a parcel: of one of them)
+            const double ma = a.sphere.mass/a.particles, mb = b.sphere.mass/b.particles;
+            const double ra = a.wallRadius, rb = b.wallRadius;
+            law.restitution = wetRestitution
+            (
+                law.restitution, law.lubrication,
+                impactStokes
+                (
+                    ma*mb/(ma + mb), ra*rb/(ra + rb), approach,
+                    0.5*(a.viscosity + b.viscosity)
+                )
+            );
+        }
+        return law;
+    }
+
+    //- The law of a's impact on face at approach: the face's law, its
+    //  restitution wet (lubrication)
+    ContactLaw wallLaw(const BodyState& a, const WallFace& face, double approach) const
+    {
+        ContactLaw law = scene_.settings->wallLaws.at(face.law);
+        if (law.lubrication > 0)
+        {
+            // a particle's impact (of a parcel: one of its particles)
+            law.restitution = wetRestitution
+            (
+                law.restitution, law.lubrication,
+                impactStokes
+                (
+                    a.sphere.mass/a.particles, a.wallRadius, approach,
+                    a.viscosity
+                )
+            );
+        }
+        return law;
+    }
+
+    //- After a pair collision: the pair settles (its bounce series ends
+    //  within the step), or both bodies move free again
+    void settlePair(BodyState& a, BodyState& b, bool settles)
+    {
+        if (settles)
+        {
+            rules::settlePair(a, b);
+            ++stats_->settled;
+        }
+        else
+        {
+            rules::unsettle(a);
+            rules::unsettle(b);
+        }
+    }
+
+    //- After a wall impact (normal n, the wall moving with v): the body
+    //  settles on the wall, or moves free again
+    void settleOnWall(BodyState& a, const Vector& n, const Vector& v, bool settles)
+    {
+        if (settles)
+        {
+            rules::settleOnWall(a, n, v);
+            ++stats_->settled;
+        }
+        else
+        {
+            rules::unsettle(a);
+        }
+    }
+
     //- A pair collision; false when dropped (cap) or separating
     bool pair(const Event& e)
     {
@@ -112,33 +197,9 @@ class EventResolution
         {
             return false;      // coincident centres: no normal defined
         }
-        ContactLaw law = scene_.settings->pairLaw;
-        if (scene_.settings->scaleRestitution)
-        {
-            law.restitution = pairRestitution
-            (
-                law.restitution,
-                a.wallRadius, a.sphere.radius, a.sphere.mass, a.particles,
-                b.wallRadius, b.sphere.radius, b.sphere.mass, b.particles
-            );
-        }
         const Vector n = d/distance;
         const double approach = n.dot(a.sphere.velocity - b.sphere.velocity);
-        if (law.lubrication > 0)
-        {
-            // the impacts of their particles (of a parcel: of one of them)
-            const double ma = a.sphere.mass/a.particles, mb = b.sphere.mass/b.particles;
-            const double ra = a.wallRadius, rb = b.wallRadius;
-            law.restitution = wetRestitution
-            (
-                law.restitution, law.lubrication,
-                impactStokes
-                (
-                    ma*mb/(ma + mb), ra*rb/(ra + rb), approach,
-                    0.5*(a.viscosity + b.viscosity)
-                )
-            );
-        }
+        ContactLaw law = pairLaw(a, b, approach);
         const double A = n.dot(a.acceleration - b.acceleration);
         bool elastic, biased;
         const bool settles = applyRules
@@ -163,16 +224,7 @@ class EventResolution
                 before - kineticEnergy(a.sphere) - kineticEnergy(b.sphere);
             ++stats_->pairCollisions;
         }
-        if (settles)
-        {
-            rules::settlePair(a, b);
-            ++stats_->settled;
-        }
-        else
-        {
-            rules::unsettle(a);
-            rules::unsettle(b);
-        }
+        settlePair(a, b, settles);
         finishEvent(a, e.time);
         finishEvent(b, e.time);
         record(e.body, e.partner, e.time, b.id, e.image);
@@ -194,22 +246,9 @@ class EventResolution
         const int f = -e.partner - 1;
         const WallFace& face = scene_.faces[f];
         advance(a, e.time);
-        ContactLaw law = scene_.settings->wallLaws.at(face.law);
         const Vector impactVelocity = a.sphere.velocity - face.velocity;
         const double approach = e.normal.dot(impactVelocity);
-        if (law.lubrication > 0)
-        {
-            // a particle's impact (of a parcel: one of its particles)
-            law.restitution = wetRestitution
-            (
-                law.restitution, law.lubrication,
-                impactStokes
-                (
-                    a.sphere.mass/a.particles, a.wallRadius, approach,
-                    a.viscosity
-                )
-            );
-        }
+        ContactLaw law = wallLaw(a, face, approach);
         const double A = e.normal.dot(a.acceleration);
         bool elastic, biased;
         const bool settles = applyRules
@@ -243,15 +282,7 @@ class EventResolution
                 impacts_->push_back({e.body, face.id, e.time, impactVelocity, e.normal});
             }
         }
-        if (settles)
-        {
-            rules::settleOnWall(a, e.normal, face.velocity);
-            ++stats_->settled;
-        }
-        else
-        {
-            rules::unsettle(a);
-        }
+        settleOnWall(a, e.normal, face.velocity, settles);
         finishEvent(a, e.time);
         record(e.body, -1, e.time, {HistoryEntry::wallOrigin, face.id}, 0);
         return true;

@@ -224,6 +224,38 @@ inline Vector closestPointOnTriangles(const WallFace& face, const Vector& x)
     return nearest.point;
 }
 
+//- Can the path (centre x, velocity v relative to the face, acceleration
+//  acc, radius r) touch the face within horizon? The face, its edges and
+//  corners lie in its plane: a path that stays farther than r from the
+//  plane, or runs behind it, touches none of them (a warped face's points
+//  lie within warp of that plane). The lowest height: at an end, or at the
+//  vertex of a parabola.
+inline bool nearPlane
+(
+    const WallFace& face,
+    const Vector& x,
+    const Vector& v,
+    const Vector& acc,
+    double r,
+    double horizon
+)
+{
+    const Vector& p0 = face.centre;
+    const double heightNow = (x - p0).dot(face.normal);
+    const double vn = v.dot(face.normal);
+    const double an = acc.dot(face.normal);
+    double lowest = std::min(heightNow, heightNow + horizon*(vn + 0.5*horizon*an));
+    if (an > 0)
+    {
+        const double vertex = -vn/an;
+        if (vertex > 0 && vertex < horizon)
+        {
+            lowest = std::min(lowest, (along(x, v, acc, vertex) - p0).dot(face.normal));
+        }
+    }
+    return !(lowest > r + face.warp || heightNow < -face.warp);
+}
+
 } // namespace detail
 
 //- Earliest touch within [0, horizon] of the sphere (centre x, velocity u,
@@ -249,20 +281,7 @@ inline std::optional<WallTouch> wallContact
         return (detail::along(x, v, acc, s) - p0).dot(face.normal);
     };
 
-    // The face, its edges and corners lie in its plane: a path that stays
-    // farther than r from the plane, or runs behind it, touches none of them
-    // (a warped face's points lie within warp of that plane). The lowest
-    // height: at an end, or at the vertex of a parabola.
-    const double heightNow = (x - p0).dot(face.normal);
-    const double vn = v.dot(face.normal);
-    const double an = acc.dot(face.normal);
-    double lowest = std::min(heightNow, heightNow + horizon*(vn + 0.5*horizon*an));
-    if (an > 0)
-    {
-        const double vertex = -vn/an;
-        if (vertex > 0 && vertex < horizon) lowest = std::min(lowest, heightAt(vertex));
-    }
-    if (lowest > r + face.warp || heightNow < -face.warp)
+    if (!detail::nearPlane(face, x, v, acc, r, horizon))
     {
         return std::nullopt;
     }

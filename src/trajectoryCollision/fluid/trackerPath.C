@@ -98,35 +98,21 @@ walkedStep trackerStep
     return step;
 }
 
-} // End anonymous namespace
 
-
-// * * * * * * * * * * * * * * * * trackerCells * * * * * * * * * * * * * * //
-
-void Foam::trajectoryCollisionDetail::trackerCells::build
+//- Each processor face's cell here, to the processor beyond: its
+//  length scale and its faces, areas pointing out of it, the processor
+//  face marked. Processor patches in a cyclic (processorCyclic) are not
+//  followed, as cyclic patches are not in a serial run.
+void sendProcessorCells
 (
     const polyMesh& mesh,
-    const scalarField& cellLength
+    const scalarField& cellLength,
+    PstreamBuffers& buffers
 )
 {
-    mesh_ = &mesh;
-    cellLength_ = &cellLength;
-    const label nInternal = mesh.nInternalFaces();
-    haloOfFace_.setSize(mesh.nFaces() - nInternal);
-    haloOfFace_ = -1;
-    if (!Pstream::parRun())
-    {
-        return;
-    }
-
-    // Each processor face's cell here, to the processor beyond: its length
-    // scale and its faces, areas pointing out of it, the processor face
-    // marked. Processor patches in a cyclic (processorCyclic) are not
-    // followed, as cyclic patches are not in a serial run.
     const polyBoundaryMesh& patches = mesh.boundaryMesh();
     const vectorField& Sf = mesh.faceAreas();
     const vectorField& Cf = mesh.faceCentres();
-    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
     for (const polyPatch& pp : patches)
     {
         if (!isA<processorPolyPatch>(pp) || isA<processorCyclicPolyPatch>(pp))
@@ -157,8 +143,34 @@ void Foam::trajectoryCollisionDetail::trackerCells::build
         UOPstream to(proc.neighbProcNo(), buffers);
         to << length << sizes << vectorField(centres) << vectorField(areas) << back;
     }
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * trackerCells * * * * * * * * * * * * * * //
+
+void Foam::trajectoryCollisionDetail::trackerCells::build
+(
+    const polyMesh& mesh,
+    const scalarField& cellLength
+)
+{
+    mesh_ = &mesh;
+    cellLength_ = &cellLength;
+    const label nInternal = mesh.nInternalFaces();
+    haloOfFace_.setSize(mesh.nFaces() - nInternal);
+    haloOfFace_ = -1;
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    sendProcessorCells(mesh, cellLength, buffers);
     buffers.finishedSends();
 
+    const polyBoundaryMesh& patches = mesh.boundaryMesh();
     DynamicList<scalar> lengths;
     DynamicList<label> starts(1, label(0)), backs;
     DynamicList<vector> centres, areas;
@@ -256,6 +268,20 @@ Foam::trajectoryCollisionDetail::trackerCells::leave
     {
         return out;
     }
+    beyond(through, c, start, out);
+    return out;
+}
+
+
+void Foam::trajectoryCollisionDetail::trackerCells::beyond
+(
+    const label through,
+    const cellRef& c,
+    const label start,
+    exit& out
+) const
+{
+    const labelList& owner = mesh_->faceOwner();
     const label nInternal = mesh_->nInternalFaces();
     label next = -1, halo = -1;
     if (through < nInternal)
@@ -280,7 +306,6 @@ Foam::trajectoryCollisionDetail::trackerCells::leave
     {
         out.next.local = start;
     }
-    return out;
 }
 
 

@@ -58,6 +58,9 @@ SourceFiles
 #include "vector.H"
 #include "polyMesh.H"
 #include "integrationScheme.H"
+#include "foamEigen.H"
+
+#include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -154,6 +157,17 @@ private:
     //- For each boundary face, its cell beyond (-1: none followed)
     labelList haloOfFace_;
 
+    //- Where a move from cell c of a local cell leaves through mesh face
+    //  through: out.next (followed from the start cell to a cell beyond one
+    //  of its faces, and from there back only)
+    void beyond
+    (
+        const label through,
+        const cellRef& c,
+        const label start,
+        exit& out
+    ) const;
+
 public:
 
     //- Not built
@@ -227,6 +241,42 @@ handover handoverFor
     const trackStart& start,
     const trackerSettings& s
 );
+
+//- The accelerations of the first n bodies (parcels local, their motions)
+//  that the tracker gives them: the change of each one's velocity over the
+//  step dt (track); returns the largest half-step kick 0.5 dt |a|
+template<class ParcelType>
+scalar trackerAccelerations
+(
+    const trackerSettings& track,
+    const std::vector<ParcelType*>& local,
+    const std::vector<linearMotion>& motions,
+    const label n,
+    const scalar dt,
+    std::vector<hardSphere::Body>& bodies
+)
+{
+    scalar maxKick = 0;
+    for (label k = 0; k < n; ++k)
+    {
+        hardSphere::Body& b = bodies[k];
+        const vector U0 = toFoam(b.velocity);
+        if (motions[k].beta > 0)
+        {
+            const trackStart start{toFoam(b.position), local[k]->cell()};
+            b.acceleration = toEigen
+            (
+                trackerVelocityChange
+                (
+                    fixedMotion(motions[k]), U0, start, track
+                )/dt
+            );
+        }
+        maxKick = max(maxKick, 0.5*dt*mag(toFoam(b.acceleration)));
+    }
+    return maxKick;
+}
+
 
 } // End namespace trajectoryCollisionDetail
 } // End namespace Foam

@@ -6,6 +6,69 @@
 #include "trajectoryReport.H"
 #include "OSspecific.H"
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+    //- The legend of collisions.dat: what each column holds (the
+    //  cumulative ones are columns firstSum to lastSum)
+    void writeLegend
+    (
+        Foam::Ostream& os,
+        const Foam::label firstSum,
+        const Foam::label lastSum
+    )
+    {
+        using Foam::nl;
+        os  << "# trajectory collision model: counts per step and since the"
+            << " start of this run" << nl
+            << "# time: end of the step [s]; pair, wall: collisions in the step;"
+            << " maxEvents: most collisions of one parcel in the step;" << nl
+            << "# capped: collisions dropped by maxEventsPerParcel;"
+            << " tc: collisions made elastic by the TC rule;" << nl
+            << "# bias: contacts found overlapping, given the restitution that"
+            << " clears the overlap within a step;" << nl
+            << "# dissipated: kinetic energy dissipated [J];"
+            << " wallOverlaps: parcels inside a wall by more than 1e-6 r at the"
+            << " start of the step (the end of the previous one);"
+            << nl
+            << "# columns " << firstSum << '-' << lastSum
+            << ": cumulative pair, wall, capped, tc, bias, dissipated" << nl
+            << "# resting: contacts resolved as resting (plastic) contacts in the"
+            << " step; sweeps: sweeps their solution took;" << nl
+            << "# cpu: CPU time of the model's work in the step (this processor;"
+            << " decomposed: less the time in its exchanges) [s]"
+            << nl
+            << "# redone, unsolved: resting solutions the energy guard redid by"
+            << " plain Gauss-Seidel, or left to the collisions (kinetic energy"
+            << " would have risen)" << nl
+            << "# decomposed runs: cpuMin, cpuMax: the least and the most CPU time"
+            << " of one processor [s]; replicated: 1 when every processor resolved every parcel"
+            << " (the halo check rejected the step, or parallel replicated);"
+            << nl
+            << "# copies: copies of other processors' parcels held (all"
+            << " processors; copiesMax: most on one); ownMin, ownMax: own parcels"
+            << " of one processor; bytesMax: most bytes one processor sent;"
+            << " facesMax: most wall faces one processor held (those near its"
+            << " parcels);"
+            << " tainted: own parcels the halo check found tainted (or within"
+            << " reach of a sped-up parcel the halo did not hold with them)" << nl
+            << "# cluster: parcels in the largest cluster of the step (joined by"
+            << " its pair collisions and resting contacts; decomposed: on one"
+            << " processor, its own parcels and copies);"
+            << " settled: bounce series that ended in the step" << nl
+            << "# exchangeMax: most CPU time one processor spent in the model's"
+            << " exchanges, waiting for the others included [s]" << nl
+            << "# cpuMeanMin, cpuMeanMax: each processor's mean cpu per step in"
+            << " this run, over the steps after the first (at the first: its"
+            << " cpu), least and most over the processors [s]" << nl
+            << "# restingAcross: resting networks (parcels joined by resting"
+            << " contacts) of a processor's parcels with copies of others', summed:"
+            << " the step then goes replicated" << nl;
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::trajectoryReport::trajectoryReport
@@ -142,52 +205,8 @@ void Foam::trajectoryReport::openFile(const std::vector<column>& cols)
     }
 
     OFstream& os = filePtr_();
-    os  << "# trajectory collision model: counts per step and since the"
-        << " start of this run" << nl
-        << "# time: end of the step [s]; pair, wall: collisions in the step;"
-        << " maxEvents: most collisions of one parcel in the step;" << nl
-        << "# capped: collisions dropped by maxEventsPerParcel;"
-        << " tc: collisions made elastic by the TC rule;" << nl
-        << "# bias: contacts found overlapping, given the restitution that"
-        << " clears the overlap within a step;" << nl
-        << "# dissipated: kinetic energy dissipated [J];"
-        << " wallOverlaps: parcels inside a wall by more than 1e-6 r at the"
-        << " start of the step (the end of the previous one);"
-        << nl
-        << "# columns " << firstSum << '-' << lastSum
-        << ": cumulative pair, wall, capped, tc, bias, dissipated" << nl
-        << "# resting: contacts resolved as resting (plastic) contacts in the"
-        << " step; sweeps: sweeps their solution took;" << nl
-        << "# cpu: CPU time of the model's work in the step (this processor;"
-        << " decomposed: less the time in its exchanges) [s]"
-        << nl
-        << "# redone, unsolved: resting solutions the energy guard redid by"
-        << " plain Gauss-Seidel, or left to the collisions (kinetic energy"
-        << " would have risen)" << nl
-        << "# decomposed runs: cpuMin, cpuMax: the least and the most CPU time"
-        << " of one processor [s]; replicated: 1 when every processor resolved every parcel"
-        << " (the halo check rejected the step, or parallel replicated);"
-        << nl
-        << "# copies: copies of other processors' parcels held (all"
-        << " processors; copiesMax: most on one); ownMin, ownMax: own parcels"
-        << " of one processor; bytesMax: most bytes one processor sent;"
-        << " facesMax: most wall faces one processor held (those near its"
-        << " parcels);"
-        << " tainted: own parcels the halo check found tainted (or within"
-        << " reach of a sped-up parcel the halo did not hold with them)" << nl
-        << "# cluster: parcels in the largest cluster of the step (joined by"
-        << " its pair collisions and resting contacts; decomposed: on one"
-        << " processor, its own parcels and copies);"
-        << " settled: bounce series that ended in the step" << nl
-        << "# exchangeMax: most CPU time one processor spent in the model's"
-        << " exchanges, waiting for the others included [s]" << nl
-        << "# cpuMeanMin, cpuMeanMax: each processor's mean cpu per step in"
-        << " this run, over the steps after the first (at the first: its"
-        << " cpu), least and most over the processors [s]" << nl
-        << "# restingAcross: resting networks (parcels joined by resting"
-        << " contacts) of a processor's parcels with copies of others', summed:"
-        << " the step then goes replicated" << nl
-        << "#";
+    writeLegend(os, firstSum, lastSum);
+    os  << "#";
     for (const column& c : cols)
     {
         os  << ' ' << c.name;

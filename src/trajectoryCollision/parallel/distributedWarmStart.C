@@ -96,20 +96,13 @@ void Foam::trajectoryCollisionDetail::distributedWarmStart::keepOwn
 }
 
 
-void Foam::trajectoryCollisionDetail::distributedWarmStart::forward
+std::vector<Foam::label>
+Foam::trajectoryCollisionDetail::distributedWarmStart::leftHere
 (
-    hardSphere::WarmStartCache& carried,
     const std::vector<hardSphere::Body>& bodies,
-    const label nMine,
-    const std::vector<hardSphere::Box>& boxes,
-    const scalar H
-)
+    const label nMine
+) const
 {
-    if (whole_)
-    {
-        return;
-    }
-    // The resting parcels of the last step that are no longer own here
     std::vector<char> present(resting_.size(), 0);
     if (!resting_.empty())
     {
@@ -128,7 +121,73 @@ void Foam::trajectoryCollisionDetail::distributedWarmStart::forward
     {
         if (!present[m]) left.push_back(m);
     }
+    return left;
+}
 
+
+void Foam::trajectoryCollisionDetail::distributedWarmStart::address
+(
+    const std::vector<label>& left,
+    const hardSphere::WarmStartCache& carried,
+    const std::vector<hardSphere::Box>& boxes,
+    const scalar H,
+    List<std::vector<packedIdentity>>& idsTo,
+    List<std::vector<packedCarried>>& contactsTo
+) const
+{
+    const label nProcs = Pstream::nProcs();
+    std::vector<hardSphere::BodyId> leavers;
+    for (const label m : left) leavers.push_back(resting_[m]);
+    std::vector<hardSphere::CarriedContact> theirs;
+    carried.forEach([&](const hardSphere::CarriedContact& c)
+    {
+        if (involves(c, leavers)) theirs.push_back(c);
+    });
+    std::sort
+    (
+        theirs.begin(), theirs.end(),
+        [](const hardSphere::CarriedContact& a, const hardSphere::CarriedContact& b)
+        { return a.key < b.key; }
+    );
+    List<std::vector<hardSphere::BodyId>> sentTo(nProcs);
+    for (const label m : left)
+    {
+        for (label q = 0; q < nProcs; ++q)
+        {
+            if (q != Pstream::myProcNo() && nearBox(end_[m], boxes[q], H))
+            {
+                sentTo[q].push_back(resting_[m]);   // (in order)
+            }
+        }
+    }
+    forAll(sentTo, q)
+    {
+        const std::vector<hardSphere::BodyId>& sent = sentTo[q];
+        if (sent.empty()) continue;
+        for (const hardSphere::BodyId& id : sent) idsTo[q].push_back({id});
+        for (const hardSphere::CarriedContact& c : theirs)
+        {
+            if (involves(c, sent)) contactsTo[q].push_back({c});
+        }
+    }
+}
+
+
+void Foam::trajectoryCollisionDetail::distributedWarmStart::forward
+(
+    hardSphere::WarmStartCache& carried,
+    const std::vector<hardSphere::Body>& bodies,
+    const label nMine,
+    const std::vector<hardSphere::Box>& boxes,
+    const scalar H
+)
+{
+    if (whole_)
+    {
+        return;
+    }
+    // The resting parcels of the last step that are no longer own here
+    const std::vector<label> left = leftHere(bodies, nMine);
     label anyLeft = left.size();
     {
         exchangeTime timing;
@@ -148,40 +207,7 @@ void Foam::trajectoryCollisionDetail::distributedWarmStart::forward
     List<std::vector<packedCarried>> contactsTo(nProcs);
     if (!left.empty())
     {
-        std::vector<hardSphere::BodyId> leavers;
-        for (const label m : left) leavers.push_back(resting_[m]);
-        std::vector<hardSphere::CarriedContact> theirs;
-        carried.forEach([&](const hardSphere::CarriedContact& c)
-        {
-            if (involves(c, leavers)) theirs.push_back(c);
-        });
-        std::sort
-        (
-            theirs.begin(), theirs.end(),
-            [](const hardSphere::CarriedContact& a, const hardSphere::CarriedContact& b)
-            { return a.key < b.key; }
-        );
-        List<std::vector<hardSphere::BodyId>> sentTo(nProcs);
-        for (const label m : left)
-        {
-            for (label q = 0; q < nProcs; ++q)
-            {
-                if (q != Pstream::myProcNo() && nearBox(end_[m], boxes[q], H))
-                {
-                    sentTo[q].push_back(resting_[m]);   // (in order)
-                }
-            }
-        }
-        forAll(sentTo, q)
-        {
-            const std::vector<hardSphere::BodyId>& sent = sentTo[q];
-            if (sent.empty()) continue;
-            for (const hardSphere::BodyId& id : sent) idsTo[q].push_back({id});
-            for (const hardSphere::CarriedContact& c : theirs)
-            {
-                if (involves(c, sent)) contactsTo[q].push_back({c});
-            }
-        }
+        address(left, carried, boxes, H, idsTo, contactsTo);
     }
     label bytes = 0;
     const std::vector<packedIdentity> ids = flattened(sendRecords(idsTo, bytes));

@@ -102,6 +102,26 @@ class distributedWarmStart
         const EndOf& endOf
     );
 
+    //- The resting parcels of the last step (indices into resting_) that
+    //  are no longer own here (the first nMine of bodies are)
+    std::vector<label> leftHere
+    (
+        const std::vector<hardSphere::Body>& bodies,
+        const label nMine
+    ) const;
+
+    //- The parcels that left (left), and their contacts, addressed to the
+    //  processors whose box (grown by H) holds their end position
+    void address
+    (
+        const std::vector<label>& left,
+        const hardSphere::WarmStartCache& carried,
+        const std::vector<hardSphere::Box>& boxes,
+        const scalar H,
+        List<std::vector<packedIdentity>>& idsTo,
+        List<std::vector<packedCarried>>& contactsTo
+    ) const;
+
 public:
 
     //- Can the halo step's resting networks have started from the carried

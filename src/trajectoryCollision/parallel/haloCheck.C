@@ -126,28 +126,19 @@ label spedUpPairs
 }
 
 
-} // End anonymous namespace
+//- The owners' histories of the copies held here: (copy, history)
+typedef std::vector<std::pair<int, std::vector<hardSphere::HistoryEntry>>>
+    ownerHistories;
 
-
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-Foam::label Foam::trajectoryCollisionDetail::haloFaults
+//- The histories of the own parcels copied elsewhere, packed for where
+//  they went: all entries, then per parcel its number of entries and the
+//  number of parcels (labels)
+List<packedRecords> sentHistories
 (
-    haloStep& h,
-    const std::vector<hardSphere::Body>& bodies,
-    const std::vector<int>& byIdentity,
-    haloWork& work,
-    const scalar dt,
-    label& tainted
+    const haloStep& h,
+    const hardSphere::BodyHistories& local
 )
 {
-    const int n = bodies.size();
-    const std::vector<hardSphere::HistoryEntry>& log = work.log;
-    work.histories.sort(log, n);
-    const hardSphere::BodyHistories& local = work.histories;
-
-    // The histories of the own parcels copied elsewhere, to where they went:
-    // per parcel its number of entries (labels), then all entries
     List<packedRecords> toProc(Pstream::nProcs());
     List<labelList> counts(Pstream::nProcs());
     forAll(h.sentTo, proci)
@@ -170,11 +161,17 @@ Foam::label Foam::trajectoryCollisionDetail::haloFaults
         toProc[proci].labels.append(counts[proci]);
         toProc[proci].labels.append(label(sent.size()));
     }
-    label bytes = 0;
-    const List<packedRecords> received = exchangeRecords(toProc, bytes);
-    h.bytesSent += bytes;
+    return toProc;
+}
 
-    std::vector<std::pair<int, std::vector<hardSphere::HistoryEntry>>> owners;
+//- The histories received of the copies held here, from their owners
+ownerHistories receivedHistories
+(
+    const haloStep& h,
+    const List<packedRecords>& received
+)
+{
+    ownerHistories owners;
     forAll(received, proci)
     {
         const labelList& copies = h.receivedFrom[proci];
@@ -196,6 +193,37 @@ Foam::label Foam::trajectoryCollisionDetail::haloFaults
             owners.push_back({int(copies[m]), std::move(truth)});
         }
     }
+    return owners;
+}
+
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::label Foam::trajectoryCollisionDetail::haloFaults
+(
+    haloStep& h,
+    const std::vector<hardSphere::Body>& bodies,
+    const std::vector<int>& byIdentity,
+    haloWork& work,
+    const scalar dt,
+    label& tainted
+)
+{
+    const int n = bodies.size();
+    const std::vector<hardSphere::HistoryEntry>& log = work.log;
+    work.histories.sort(log, n);
+    const hardSphere::BodyHistories& local = work.histories;
+
+    // The histories of the own parcels copied elsewhere, to where they went
+    const List<packedRecords> toProc = sentHistories(h, local);
+    label bytes = 0;
+    const List<packedRecords> received = exchangeRecords(toProc, bytes);
+    h.bytesSent += bytes;
+
+    ownerHistories owners = receivedHistories(h, received);
 
     tainted = hardSphere::taintedOwnBodies
     (

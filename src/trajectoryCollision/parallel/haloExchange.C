@@ -61,6 +61,23 @@ hardSphere::Box haloWidth
     return box;
 }
 
+//- Every processor's box of its parcels' centres (mine: box), into h.boxes
+void gatherBoxes(const hardSphere::Box& box, haloStep& h)
+{
+    List<packedBox> boxes(Pstream::nProcs());
+    boxes[Pstream::myProcNo()] = pack(box);
+    {
+        exchangeTime timing;
+        Pstream::gatherList(boxes);
+        Pstream::scatterList(boxes);
+    }
+    h.boxes.resize(Pstream::nProcs());
+    forAll(boxes, q)
+    {
+        h.boxes[q] = unpackBox(boxes[q]);
+    }
+}
+
 //- The processors whose box is within H of an image of mine (box), with
 //  those images' shifts, and my parcels within H of each one's box (by
 //  any of those images), found in one pass. (A processor's work grows
@@ -75,27 +92,13 @@ void findNeighbours
 )
 {
     const label me = Pstream::myProcNo();
-    const hardSphere::Vector& lo = box.lower;
-    const hardSphere::Vector& hi = box.upper;
-    List<scalarField> boxes(Pstream::nProcs());
-    boxes[me] = scalarField({lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z()});
-    {
-        exchangeTime timing;
-        Pstream::gatherList(boxes);
-        Pstream::scatterList(boxes);
-    }
-    h.boxes.resize(Pstream::nProcs());
-    forAll(boxes, q)
-    {
-        h.boxes[q].lower = hardSphere::Vector(boxes[q][0], boxes[q][1], boxes[q][2]);
-        h.boxes[q].upper = hardSphere::Vector(boxes[q][3], boxes[q][4], boxes[q][5]);
-    }
+    gatherBoxes(box, h);
 
     const std::vector<hardSphere::Vector> images = hardSphere::periodicImages(periodic);
     h.shiftsTo.setSize(Pstream::nProcs());
     h.nearTo.setSize(Pstream::nProcs());
     h.neighbours.clear();
-    forAll(boxes, q)
+    forAll(h.shiftsTo, q)
     {
         h.shiftsTo[q].clear();
         h.nearTo[q].clear();

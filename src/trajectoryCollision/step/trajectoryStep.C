@@ -175,6 +175,36 @@ void Foam::trajectoryStep<CloudType>::resolveStep()
     CloudType& cloud = cloud_;
     const scalar dt = cloud.db().time().deltaTValue();
 
+    autoPtr<parcelForces<CloudType>> forces;
+    const label nMine = startStep(cloud, dt, forces);
+
+    // The strategies in their order, until one resolves the step
+    parallelFigures figures;
+    figures.parallel = Pstream::parRun();
+    hardSphere::StepStatistics stats;
+    runStrategies(dt, nMine, stats, figures);
+    accumulateErosion(figures.halo);
+
+    // Hand the outcome to the two half-steps through f
+    handBack(cloud, forces.get(), parcels_, motions_, bodyOf_, dt);
+
+    // Its work: its CPU time less the time in its exchanges (there it also
+    // waits for the slowest processor)
+    const scalar exchange = exchangeTime::total() - exchangeStart;
+    const scalar cpu = threadCpuTime() - cpuStart - exchange;
+    reportStep(stats, figures, cpu, exchange, nMine);
+}
+
+template<class CloudType>
+Foam::label Foam::trajectoryStep<CloudType>::startStep
+(
+    CloudType& cloud,
+    const scalar dt,
+    autoPtr<trajectoryCollisionDetail::parcelForces<CloudType>>& forces
+)
+{
+    using namespace trajectoryCollisionDetail;
+
     // Large clouds are read in cell order (mesh and parcels in memory)
     const label sortInterval = coeffs_.sortInterval;
     if
@@ -194,7 +224,6 @@ void Foam::trajectoryStep<CloudType>::resolveStep()
     {
         trackerCells_.build(cloud.mesh(), cloud.cellLengthScale());
     }
-    autoPtr<parcelForces<CloudType>> forces;
     if (fluidForces_)
     {
         forces.reset(new parcelForces<CloudType>(cloud, dt));
@@ -218,14 +247,22 @@ void Foam::trajectoryStep<CloudType>::resolveStep()
         reduce(maxKick, maxOp<scalar>());
         settings_.restingSpeed = 4*maxKick;
     }
+    return nMine;
+}
 
-    // The strategies in their order, until one resolves the step; the
-    // halo's check may reject it (the resolver then rolls its carried
-    // impulses back, and the next strategy starts from them)
-    parallelFigures figures;
-    figures.parallel = Pstream::parRun();
+
+template<class CloudType>
+void Foam::trajectoryStep<CloudType>::runStrategies
+(
+    const scalar dt,
+    const label nMine,
+    hardSphere::StepStatistics& stats,
+    parallelFigures& figures
+)
+{
+    // The halo's check may reject the step (the resolver then rolls its
+    // carried impulses back, and the next strategy starts from them)
     std::vector<label>& bodyOf = bodyOf_;
-    hardSphere::StepStatistics stats;
     label nStrategies = 0;
     const FixedList<strategy, 2> chain(strategies(nStrategies));
     for (label k = 0; k < nStrategies; ++k)
@@ -241,15 +278,21 @@ void Foam::trajectoryStep<CloudType>::resolveStep()
             break;
         }
     }
-    accumulateErosion(figures.halo);
+}
 
-    // Hand the outcome to the two half-steps through f
-    handBack(cloud, forces.get(), parcels_, motions_, bodyOf, dt);
 
-    // Its work: its CPU time less the time in its exchanges (there it also
-    // waits for the slowest processor)
-    const scalar exchange = exchangeTime::total() - exchangeStart;
-    const scalar cpu = threadCpuTime() - cpuStart - exchange;
+template<class CloudType>
+void Foam::trajectoryStep<CloudType>::reportStep
+(
+    hardSphere::StepStatistics& stats,
+    parallelFigures& figures,
+    const scalar cpu,
+    const scalar exchange,
+    const label nMine
+)
+{
+    using namespace trajectoryCollisionDetail;
+
     // The figures of the log over the processors: the times, with the
     // energy a halo step dissipated on each (one reduction); the counts of
     // a replicated step (a halo step combined them with its verdict)
@@ -282,6 +325,7 @@ void Foam::trajectoryStep<CloudType>::resolveStep()
     }
     report_.write(stats, cpu, settings_.restingSpeed > 0, gravity_, figures);
 }
+
 
 template<class CloudType>
 Foam::FixedList<typename Foam::trajectoryStep<CloudType>::strategy, 2>

@@ -316,15 +316,38 @@ class trajectoryStep
         //- The strategies to try in this step
         FixedList<strategy, 2> strategies(label& n);
 
+        //- The step's start (the cloud sorted when due, the parcels as bodies,
+        //  a restart's contacts, the resting speed); returns nMine, own ones
+        label startStep
+        (
+            CloudType& cloud,
+            const scalar dt,
+            autoPtr<trajectoryCollisionDetail::parcelForces<CloudType>>& forces
+        );
+
+        //- The step resolved by the strategies in their order, until one
+        //  does (the first nMine of bodies_ this processor's)
+        void runStrategies
+        (
+            const scalar dt, const label nMine,
+            hardSphere::StepStatistics& stats, parallelFigures& figures
+        );
+
+        //- The step's figures over the processors (its times, with the
+        //  energy a halo step dissipated; the counts of a replicated one),
+        //  logged and written (cpu, exchange: this processor's times [s])
+        void reportStep
+        (
+            hardSphere::StepStatistics& stats, parallelFigures& figures,
+            const scalar cpu, const scalar exchange, const label nMine
+        );
+
         //- Resolve this step's collisions and set U, f, angularMomentum
         void resolveStep();
 
         //- Accumulate the step's wall impacts into the erosion fields (on
         //  each face's processor; halo: the step was decomposed)
         void accumulateErosion(const bool halo);
-
-
-
 
 
 public:

@@ -13,6 +13,28 @@ Description
 #include "arrayRoom.hpp"
 #include "Pstream.H"
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace trajectoryCollisionDetail
+{
+
+//- Are the impacts of the pairs or of a wall lubricated (in a liquid)?
+inline bool lubricated(const hardSphere::StepSettings& settings)
+{
+    bool wet = settings.pairLaw.lubrication > 0;
+    for (const hardSphere::ContactLaw& law : settings.wallLaws)
+    {
+        wet = wet || law.lubrication > 0;
+    }
+    return wet;
+}
+
+} // End namespace trajectoryCollisionDetail
+} // End namespace Foam
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 
@@ -195,11 +217,7 @@ Foam::scalar Foam::trajectoryStep<CloudType>::parcelBodies
     scalar maxKick = 0;
     scalar minScale = GREAT, maxScale = -GREAT;     // d_p/d of the parcels
     // The carrier's viscosity, for impacts in a liquid (lubrication)
-    bool wet = settings_.pairLaw.lubrication > 0;
-    for (const hardSphere::ContactLaw& law : settings_.wallLaws)
-    {
-        wet = wet || law.lubrication > 0;
-    }
+    const bool wet = lubricated(settings_);
     const volScalarField& muc = cloud.mu();
     label n = 0;
     for (parcelType& p : cloud)
@@ -234,24 +252,7 @@ Foam::scalar Foam::trajectoryStep<CloudType>::parcelBodies
     if (forces)
     {
         const trackerSettings track(trackSettings(cloud, dt));
-        maxKick = 0;
-        for (label k = 0; k < n; ++k)
-        {
-            hardSphere::Body& b = bodies[k];
-            const vector U0 = toFoam(b.velocity);
-            if (motions[k].beta > 0)
-            {
-                const trackStart start{toFoam(b.position), local[k]->cell()};
-                b.acceleration = toEigen
-                (
-                    trackerVelocityChange
-                    (
-                        fixedMotion(motions[k]), U0, start, track
-                    )/dt
-                );
-            }
-            maxKick = max(maxKick, 0.5*dt*mag(toFoam(b.acceleration)));
-        }
+        maxKick = trackerAccelerations(track, local, motions, n, dt, bodies);
     }
 
     reportParcels(minScale, maxScale);

@@ -42,6 +42,41 @@ inline hardSphere::Box wallNeed
     return need;
 }
 
+//- The halo check's verdict over the processors, and the step's figures,
+//  with its counts, in one reduction (faults, tainted: this processor's;
+//  held: its wall faces; across: the resting networks across processors):
+//  true when no processor found a fault and no network is across
+inline bool haloVerdict
+(
+    const label faults,
+    const label tainted,
+    const haloStep& h,
+    const label held,
+    const label nMine,
+    hardSphere::StepStatistics& stats,
+    parallelFigures& figures,
+    label& across
+)
+{
+    labelList verdict
+    ({
+        faults, label(stats.restingAcross), h.copies, h.copies, h.bytesSent,
+        tainted, held, nMine, nMine
+    });
+    const combined sum = combined::sum, max = combined::max, min = combined::min;
+    sumOverProcessors(stats, verdict, {sum, sum, sum, max, max, sum, max, min, max});
+    across = verdict[1];
+    figures.copies = verdict[2];
+    figures.copiesMax = verdict[3];
+    figures.bytesMax = verdict[4];
+    figures.tainted = verdict[5];
+    figures.facesMax = verdict[6];
+    figures.ownMin = verdict[7];
+    figures.ownMax = verdict[8];
+    figures.restingAcross = across;
+    return verdict[0] == 0 && across == 0;
+}
+
 } // End namespace trajectoryCollisionDetail
 } // End namespace Foam
 
@@ -212,26 +247,12 @@ bool Foam::trajectoryStep<CloudType>::resolveHalo
     // parcels are all own (and whose carried impulses are here: every
     // processor holds every one, or they came with their parcels,
     // distributedWarmStart.H);
-    // networks across processors only by the replicated step. The verdict
-    // and the figures, with the step's counts, in one reduction.
+    // networks across processors only by the replicated step.
     const bool impulsesElsewhere = !warmStarts_.complete();  // (all alike)
-    labelList verdict
-    ({
-        faults, label(stats.restingAcross), h.copies, h.copies, h.bytesSent,
-        tainted, wallFaces_.held(), nMine, nMine
-    });
-    const combined sum = combined::sum, max = combined::max, min = combined::min;
-    sumOverProcessors(stats, verdict, {sum, sum, sum, max, max, sum, max, min, max});
-    const label across = verdict[1];
-    figures.copies = verdict[2];
-    figures.copiesMax = verdict[3];
-    figures.bytesMax = verdict[4];
-    figures.tainted = verdict[5];
-    figures.facesMax = verdict[6];
-    figures.ownMin = verdict[7];
-    figures.ownMax = verdict[8];
-    figures.restingAcross = across;
-    const bool holds = verdict[0] == 0 && across == 0 && !impulsesElsewhere;
+    label across = 0;
+    const bool holds =
+        haloVerdict(faults, tainted, h, wallFaces_.held(), nMine, stats, figures, across)
+     && !impulsesElsewhere;
     if (across > 0)
     {
         haloPause_ = 10;        // a bed across processors stays so a while
