@@ -1,12 +1,16 @@
 /*---------------------------------------------------------------------------*\
   trajectoryCollision: hard-sphere collisions for OpenFOAM's lagrangian
   library (v1912). See trajectoryErosion.H.
+
+  The erosion sub-dictionary read (patches, models), the fields
+  accumulated from the wall impacts, the log line.
 \*---------------------------------------------------------------------------*/
 
 #include "trajectoryErosion.H"
 #include "trajectoryWallFaces.H"
 #include "dictionaryChecks.H"
 #include "wordRes.H"
+#include "erosion.hpp"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -22,9 +26,7 @@ Foam::trajectoryErosion::trajectoryErosion
     cloudName_(cloudName),
     // (a size known >= 0: spares gcc's false alloc-size warning on List)
     erosionPatch_(max(mesh.boundaryMesh().size(), label(0)), false),
-    finnie_(false),
-    oka_(false),
-    ecrc_(false)
+    models_()
 {
     using namespace trajectoryCollisionDetail;
 
@@ -34,24 +36,36 @@ Foam::trajectoryErosion::trajectoryErosion
     }
 
     const dictionary& ed = coeffDict.subDict("erosion");
-    checkKeywords
-    (
-        ed,
-        wordList
-        ({
-            "patches", "models", "finnieCoeffs", "okaCoeffs", "ecrcCoeffs"
-        }),
-        context
-    );
+    wordList keys({"patches", "models"});
+    for (const word& model : trajectoryErosionModel::names())
+    {
+        keys.append(model + "Coeffs");
+    }
+    checkKeywords(ed, keys, context);
 
     readPatches(ed, mesh.boundaryMesh(), wallPatches);
     readModels(ed, context);
-    readCoefficients(ed, context);
 
-    impactsPtr_ = field(mesh, "Impacts", dimless);
-    if (finnie_) finniePtr_ = field(mesh, "ErosionFinnie", dimVolume);
-    if (oka_) okaPtr_ = field(mesh, "ErosionOka", dimMass);
-    if (ecrc_) ecrcPtr_ = field(mesh, "ErosionECRC", dimMass);
+    impactsPtr_.reset
+    (
+        new volScalarField
+        (
+            IOobject
+            (
+                cloudName_ + "Impacts",
+                mesh.time().timeName(),
+                mesh,
+                IOobject::READ_IF_PRESENT,
+                IOobject::AUTO_WRITE
+            ),
+            mesh,
+            dimensionedScalar(dimless, Zero)
+        )
+    );
+    forAll(models_, k)
+    {
+        models_[k].createField(mesh, cloudName_);
+    }
 }
 
 
@@ -103,115 +117,35 @@ void Foam::trajectoryErosion::readModels
     const word& context
 )
 {
-    const wordList known({"finnie", "oka", "ecrc"});
+    wordList selected;
     for (const word& model : ed.get<wordList>("models"))
     {
-        if (!known.found(model))
+        if (!trajectoryErosionModel::known(model))
         {
             FatalIOErrorInFunction(ed)
                 << "Unknown erosion model '" << model << "' in " << context
-                << nl << "    Allowed models: " << known
+                << nl << "    Allowed models: " << trajectoryErosionModel::names()
                 << exit(FatalIOError);
         }
-        finnie_ = finnie_ || model == "finnie";
-        oka_ = oka_ || model == "oka";
-        ecrc_ = ecrc_ || model == "ecrc";
-    }
-}
-
-
-void Foam::trajectoryErosion::readCoefficients
-(
-    const dictionary& ed,
-    const word& context
-)
-{
-    using namespace trajectoryCollisionDetail;
-
-    // The sub-dictionary name, with its allowed keywords checked if given
-    // (the coefficients are optional, defaults from the models' papers)
-    auto coeffsOf = [&](const word& name, const wordList& keys)
-    {
-        const dictionary& c = ed.optionalSubDict(name);
-        if (ed.found(name))
+        if (!selected.found(model))
         {
-            checkKeywords(c, keys, context + "." + name);
+            selected.append(model);
         }
-        return c;
-    };
-
-    // Every coefficient is a material constant, an exponent or a reference
-    // scale of its correlation: finite and > 0 (p psi K = 0 would divide by
-    // zero, values <= 0 give inf or NaN fields)
-    auto positive = [&]
-    (
-        const dictionary& c,
-        const word& name,
-        const word& key,
-        scalar& value
-    )
+    }
+    models_.setSize(selected.size());
+    forAll(selected, k)
     {
-        value = c.getOrDefault<scalar>(key, value);
-        checkScalar
-        (
-            c, key, value, scalarRange::gt0(), context + "." + name,
-            " must be finite and > 0"
-        );
-    };
-
-    const dictionary fc(coeffsOf("finnieCoeffs", wordList({"p", "psi", "K"})));
-    positive(fc, "finnieCoeffs", "p", finnieCoeffs_.p);
-    positive(fc, "finnieCoeffs", "psi", finnieCoeffs_.psi);
-    positive(fc, "finnieCoeffs", "K", finnieCoeffs_.K);
-
-    const dictionary oc
-    (
-        coeffsOf
-        (
-            "okaCoeffs",
-            wordList({"E90", "Hv", "n1", "n2", "k2", "k3", "dRef", "URef"})
-        )
-    );
-    positive(oc, "okaCoeffs", "E90", okaCoeffs_.E90);
-    positive(oc, "okaCoeffs", "Hv", okaCoeffs_.Hv);
-    positive(oc, "okaCoeffs", "n1", okaCoeffs_.n1);
-    positive(oc, "okaCoeffs", "n2", okaCoeffs_.n2);
-    positive(oc, "okaCoeffs", "k2", okaCoeffs_.k2);
-    positive(oc, "okaCoeffs", "k3", okaCoeffs_.k3);
-    positive(oc, "okaCoeffs", "dRef", okaCoeffs_.dRef);
-    positive(oc, "okaCoeffs", "URef", okaCoeffs_.URef);
-
-    const dictionary ec(coeffsOf("ecrcCoeffs", wordList({"C", "n", "Fs", "BH"})));
-    positive(ec, "ecrcCoeffs", "C", ecrcCoeffs_.C);
-    positive(ec, "ecrcCoeffs", "n", ecrcCoeffs_.n);
-    positive(ec, "ecrcCoeffs", "Fs", ecrcCoeffs_.Fs);
-    positive(ec, "ecrcCoeffs", "BH", ecrcCoeffs_.BH);
-}
-
-
-Foam::autoPtr<Foam::volScalarField> Foam::trajectoryErosion::field
-(
-    const fvMesh& mesh,
-    const word& name,
-    const dimensionSet& dims
-) const
-{
-    return autoPtr<volScalarField>
-    (
-        new volScalarField
-        (
-            IOobject
-            (
-                cloudName_ + name,
-                mesh.time().timeName(),
-                mesh,
-                IOobject::READ_IF_PRESENT,
-                IOobject::AUTO_WRITE
-            ),
-            mesh,
-            dimensionedScalar(dims, Zero)
-        )
-    );
+        models_.set(k, trajectoryErosionModel::New(selected[k], ed, context));
+    }
+    // The coefficients given for a model not selected are checked all the
+    // same (a mistake there is one)
+    for (const word& model : trajectoryErosionModel::names())
+    {
+        if (!selected.found(model) && ed.found(model + "Coeffs"))
+        {
+            trajectoryErosionModel::New(model, ed, context);
+        }
+    }
 }
 
 
@@ -224,14 +158,6 @@ void Foam::trajectoryErosion::accumulate
     const trajectoryWallFaces& faces
 )
 {
-    auto add = [](autoPtr<volScalarField>& fld, const Pair<label>& f, scalar v)
-    {
-        if (fld.valid())
-        {
-            fld->boundaryFieldRef()[f.first()][f.second()] += v;
-        }
-    };
-
     for (const hardSphere::WallImpact& impact : impacts)
     {
         const Pair<label>* fPtr = faces.localFace(impact.face);
@@ -244,18 +170,10 @@ void Foam::trajectoryErosion::accumulate
         const scalar U = impact.velocity.norm();
         const scalar alpha =
             hardSphere::impactAngle(impact.velocity, impact.normal);
-        add(impactsPtr_, f, b.particles);
-        if (finnie_)
+        impactsPtr_->boundaryFieldRef()[f.first()][f.second()] += b.particles;
+        forAll(models_, k)
         {
-            add(finniePtr_, f, finnieCoeffs_.volume(b.mass, U, alpha));
-        }
-        if (oka_)
-        {
-            add(okaPtr_, f, b.mass*okaCoeffs_.ratio(2*b.wallRadius, U, alpha));
-        }
-        if (ecrc_)
-        {
-            add(ecrcPtr_, f, b.mass*ecrcCoeffs_.ratio(U, alpha));
+            models_[k].add(f, b, U, alpha);
         }
     }
 }
@@ -267,9 +185,12 @@ void Foam::trajectoryErosion::log(const polyBoundaryMesh& patches) const
     {
         return;
     }
-    Info<< "    trajectory erosion:"
-        << (finnie_ ? " finnie" : "") << (oka_ ? " oka" : "")
-        << (ecrc_ ? " ecrc" : "") << " on patches";
+    Info<< "    trajectory erosion:";
+    forAll(models_, k)
+    {
+        Info<< ' ' << models_[k].type();
+    }
+    Info<< " on patches";
     for (const label patchi : findIndices(erosionPatch_, true))
     {
         Info<< ' ' << patches[patchi].name();

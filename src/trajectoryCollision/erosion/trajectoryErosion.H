@@ -8,7 +8,8 @@ Class
 Description
     Erosion from the trajectory model's wall impacts (as stock keeps erosion
     in its own class, ParticleErosion): the erosion sub-dictionary of
-    trajectoryCoeffs read and checked, and the fields it accumulates, as
+    trajectoryCoeffs read and checked, its models selected by name
+    (trajectoryErosionModel::New), and the fields they accumulate, as
     boundary values on the erosion patches, read back on restart:
     <cloud>Impacts [-], <cloud>ErosionFinnie [m3, eroded volume],
     <cloud>ErosionOka and <cloud>ErosionECRC [kg, eroded mass].
@@ -21,7 +22,7 @@ Usage
     erosion                   // in trajectoryCoeffs
     {
         patches (elbowWall);        // patch names or regexes (in walls)
-        models  (finnie oka ecrc);  // any of these
+        models  (finnie oka ecrc);  // any of these (trajectoryErosionModel)
         finnieCoeffs { p 2.7e9; psi 2; K 2; }  // optional, all > 0
         okaCoeffs { E90 6.154e-4; Hv 1.8; n1 0.8; n2 1.3; k2 2.35;
                     k3 0.19; dRef 326e-6; URef 104; }  // optional, all > 0
@@ -39,7 +40,8 @@ SourceFiles
 
 #include "volFields.H"
 #include "Pair.H"
-#include "erosion.hpp"
+#include "PtrList.H"
+#include "trajectoryErosionModel.H"
 #include "stepResolver.hpp"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -63,17 +65,12 @@ class trajectoryErosion
         //- Patches that accumulate erosion, flag per patch
         boolList erosionPatch_;
 
-        //- Models and their coefficients
-        bool finnie_, oka_, ecrc_;
-        hardSphere::FinnieErosion finnieCoeffs_;
-        hardSphere::OkaErosion okaCoeffs_;
-        hardSphere::ECRCErosion ecrcCoeffs_;
+        //- The models selected (in the order of the models entry), each
+        //  with its coefficients and field
+        PtrList<trajectoryErosionModel> models_;
 
-        //- Accumulated fields (boundary values on the erosion patches)
+        //- Accumulated impacts (boundary values on the erosion patches)
         autoPtr<volScalarField> impactsPtr_;
-        autoPtr<volScalarField> finniePtr_;
-        autoPtr<volScalarField> okaPtr_;
-        autoPtr<volScalarField> ecrcPtr_;
 
 
     // Private Member Functions
@@ -86,19 +83,9 @@ class trajectoryErosion
             const List<Pair<label>>& wallPatches
         );
 
-        //- The models entry
+        //- The models entry: each model named once, with its optional
+        //  coefficients (those of a model not named are checked if given)
         void readModels(const dictionary& ed, const word& context);
-
-        //- The optional coefficients of the three models
-        void readCoefficients(const dictionary& ed, const word& context);
-
-        //- A zero field of the erosion set, read if present (restart)
-        autoPtr<volScalarField> field
-        (
-            const fvMesh& mesh,
-            const word& name,
-            const dimensionSet& dims
-        ) const;
 
 
 public:
