@@ -1,7 +1,7 @@
 // hardSphere: resting contacts within the step resolver: which contacts
 // rest at the start of a step (touching, or closing within it, approaching
-// slower than the resting speed; a wall contact pressed on by the
-// acceleration only if its bounce series would end within the step), their
+// slower than the resting speed; a wall contact as restingWalls.hpp
+// decides), their
 // solution network by network (restingNetworks.hpp, restingContacts.hpp)
 // on the velocities v + a dt, started from the impulses carried from the
 // previous step (warmStart.hpp), and what it leaves: a body whose
@@ -11,6 +11,7 @@
 #include "arrayRoom.hpp"
 #include "restingContacts.hpp"
 #include "restingNetworks.hpp"
+#include "restingWalls.hpp"
 #include "stepScene.hpp"
 #include "warmStart.hpp"
 
@@ -27,6 +28,7 @@ class RestingStep
     std::vector<int> end_;
     std::vector<RestingContact> found_;   //!< (work array of solve)
     WarmStartCache cache_;
+    RestingWalls walls_;
 
     //- The resting contacts of body i at the start of the step: partners
     //  of higher rank, and walls, within the distance a resting approach
@@ -105,36 +107,14 @@ class RestingStep
         c.normal = d/distance;
         const double approach = c.normal.dot(a.sphere.velocity - v);
         if (approach > speed) return;
-        if (c.wall() && !restsWithinStep(a, c, gap, v)) return;
         c.targetApproach = gap > 0 ? gap/scene_.dt
           : approach > 0 ? -std::min(-gap/scene_.dt, approach) : 0.0;
-        contacts_.push_back(c);
-    }
-
-    //- Does a wall contact (c, its gap, the wall moving with v) belong to
-    //  the resting contacts? Always, unless the body's acceleration presses
-    //  it on: then only if the body, moving from its start velocity, would
-    //  land and end its bounce series within the step (otherwise it bounces,
-    //  as the collisions resolve it, and the series ends when it would).
-    bool restsWithinStep
-    (
-        const BodyState& a,
-        const RestingContact& c,
-        double gap,
-        const Vector& v
-    ) const
-    {
-        const double A = c.normal.dot(a.acceleration);
-        if (!rules::pressing(A, a.acceleration.norm())) return true;
-        const double u = c.normal.dot(a.startVelocity - v);     // approach
-        double landing = 0, impact = std::max(u, 0.0);
-        if (gap > 0)
+        if (c.wall() && !RestingWalls::restsAlone(scene_, a, c, gap, v))
         {
-            impact = std::sqrt(u*u + 2*A*gap);
-            landing = (impact - u)/A;
+            walls_.defer(c);
+            return;
         }
-        const double e = scene_.settings->wallLaws.at(scene_.faces[-c.partner - 1].law).restitution;
-        return landing + rules::seriesDuration(impact, e, A, scene_.restingFloor, scene_.dt) <= scene_.dt;
+        contacts_.push_back(c);
     }
 
     //- The contacts put in their networks (RestingNetworks::group), begin_
@@ -313,21 +293,24 @@ private:
         contacts_.clear();
         assignWithRoom(begin_, n, 0);
         assignWithRoom(end_, n, 0);
+        walls_.clear(n);
         for (int i = 0; i < n; ++i)
         {
             begin_[i] = contacts_.size();
             find(i);
             end_[i] = contacts_.size();
-            inCanonicalOrder(begin_[i], end_[i]);
         }
+        walls_.markLoaded(contacts_);
         found_.swap(contacts_);
         contacts_.clear();
         for (const int i : scene_.byRank)
         {
             const int first = contacts_.size();
             contacts_.insert(contacts_.end(), found_.begin() + begin_[i], found_.begin() + end_[i]);
+            walls_.appendLoaded(i, contacts_);
             begin_[i] = first;
             end_[i] = contacts_.size();
+            inCanonicalOrder(begin_[i], end_[i]);
         }
     }
 

@@ -265,6 +265,84 @@ TEST(RestingContacts, ColumnOnAFloorComesToRestWithoutCollisions)
     EXPECT_EQ(impact.restingContacts, 19);        // the top contact is not
 }
 
+// A pile at rest makes no collision: 200 spheres dropped into a slab six
+// diameters thick (hard walls on every side, e = 0.9, mu = 0.3), at a step
+// of a fluid (1e-4 s). A static pile of hard spheres under gravity holds
+// every contact without impacts, so once it has landed no step may have a
+// collision, its parcels are at rest and nothing overlaps. The bottom
+// layer is pressed on the floor, and the outer spheres on the side walls,
+// by the pile, not by their own weight alone: were their wall contacts
+// resting only when a lone sphere's bounce series would end within the
+// step, the floor and side walls would collide in every step and each
+// collision echo through the pile (about 10 collisions per sphere and step
+// at rest, measured before this was mended).
+TEST(RestingContacts, APileAtRestMakesNoCollisions)
+{
+    const double r = 0.0005, dt = 1e-4, g = 9.81;
+    const Vector upper(0.01, 0.006, 0.04);
+    RandomPairs random(11);
+    std::vector<Body> bodies;
+    while (bodies.size() < 200)
+    {
+        const Vector u = 0.5*(random.vector(1.0) + Vector::Ones());  // in [0, 1]^3
+        const Vector x(r + u.x()*(upper.x() - 2*r), r + u.y()*(upper.y() - 2*r),
+                       0.005 + u.z()*(upper.z() - 0.005 - r));
+        bool free = true;
+        for (const Body& b : bodies) free = free && (b.position - x).norm() > 2.1*r;
+        if (!free) continue;
+        Body b = makeBody(x, random.vector(0.05), r, 2500*4.18879*r*r*r);
+        b.id = {0, std::int64_t(bodies.size())};
+        b.acceleration = Vector(0, 0, -g);
+        bodies.push_back(b);
+    }
+    StepResolver resolver;
+    resolver.setWalls(boxWalls(Vector::Zero(), upper));
+    StepSettings s;
+    s.pairLaw = {0.9, 0.3};
+    s.wallLaws = {{0.9, 0.3}};
+    s.contactDuration = 1e-7;
+    s.restingSpeed = 2*g*dt;
+    std::vector<BodyOutcome> out;
+    long landing = 0, atRest = 0;
+    // landed and settled by 0.27 s (the last avalanche of the pile's
+    // creep measured ends there); at rest over the last 0.2 s
+    const int steps = 5000, rest = 3000;
+    for (int step = 0; step < steps; ++step)
+    {
+        const StepStatistics stats = resolver.resolve(bodies, dt, s, out);
+        (step < rest ? landing : atRest) += stats.pairCollisions + stats.wallCollisions;
+        for (std::size_t i = 0; i < bodies.size(); ++i)
+        {
+            bodies[i].position += out[i].displacement;
+            bodies[i].velocity = out[i].velocity;
+            bodies[i].angularVelocity = out[i].angularVelocity;
+        }
+    }
+    std::printf("RESULT pile of 200: %ld collisions while landing, %ld at rest\n",
+                landing, atRest);
+    EXPECT_GT(landing, 1000);       // it did land through collisions
+    EXPECT_EQ(atRest, 0);
+    double fastest = 0, overlap = 0;
+    for (std::size_t i = 0; i < bodies.size(); ++i)
+    {
+        fastest = std::max(fastest, out[i].velocity.norm());
+        for (std::size_t j = i + 1; j < bodies.size(); ++j)
+        {
+            overlap = std::max(overlap, 2*r - (bodies[i].position - bodies[j].position).norm());
+        }
+        for (int a = 0; a < 3; ++a)
+        {
+            overlap = std::max(overlap, r - bodies[i].position[a]);
+            overlap = std::max(overlap, r - (upper[a] - bodies[i].position[a]));
+        }
+    }
+    // at rest: the written velocities are what the resting solution leaves,
+    // micro gaps closed and micro overlaps cleared within the step (gap/dt,
+    // measured up to 0.06 g dt), far below the speed of any impact
+    EXPECT_LT(fastest, 0.1*g*dt);
+    EXPECT_LT(overlap, 1e-6*r);
+}
+
 // An overlapping resting pair is pushed apart no faster than it approached:
 // the overlap clears over the steps, energy never rises.
 TEST(RestingContacts, OverlapClearsWithoutAddingEnergy)
