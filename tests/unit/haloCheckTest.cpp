@@ -216,6 +216,12 @@ TEST(HaloCheck, GasInSlabsIsExactWhereUntainted)
         {
             const double clean = gasInSlabs(parts, step, 7 + parts, 10);
             std::printf("RESULT halo parts=%d step=%gd clean_steps=%.2f\n", parts, step, clean);
+            // The halo here is twice what two reaches can add up to: a step
+            // is tainted only by a chain of collisions through the halo
+            // within the step, rare in this dilute gas (measured: no step
+            // of the 40 tainted). A check that tainted every step would pass
+            // the comparisons above vacuously; it fails here.
+            EXPECT_GE(clean, 0.8) << parts << " parts, " << step << " d per step";
         }
     }
 }
