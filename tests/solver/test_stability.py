@@ -286,9 +286,15 @@ class InelasticCollapse(Stability):
 
 
 class ExtremeParameters(Stability):
-    """Finite results and momentum conserved in every collision."""
+    """Finite results, momentum conserved, kinetic energy never rising, and
+    each pair set on its course colliding exactly once (20 pairs, far from
+    each other and from the walls; they meet at half a step, after which
+    they separate, or move together when plastic). e = 1 with mu = 0 keeps
+    the energy and leaves every spin as it was. (The diameter ratio 100 puts
+    the large spheres of neighbouring pairs into each other: many
+    collisions, counted, not set.)"""
 
-    def run_scene(self, name, e, mu, rho2, d2, speed, dt):
+    def run_scene(self, name, e, mu, rho2, d2, speed, dt, pairsExpected=20):
         rnd = random.Random(5)
         parcels = []
         # pairs on collision courses in the middle of a large box, far from walls
@@ -318,8 +324,19 @@ class ExtremeParameters(Stability):
             worst = max(worst, norm(sub(momentum(states[t]), P0)) / scale)
         self.assertLess(worst, 1e-9)
         pairs = int(sum(row["pair"] for row in rows))
-        self.assertGreater(pairs, 5)
-        result("extreme_" + name, pairs=pairs, momentum_error=worst)
+        if pairsExpected is None:
+            self.assertGreater(pairs, 20)
+        else:
+            self.assertEqual(pairs, pairsExpected)
+        E0 = energy(states[0.0])
+        rise = max(energy(states[t]) - E0 for t in sorted(states)) / E0
+        self.assertLessEqual(rise, 1e-12)
+        if e == 1 and mu == 0:
+            end = states[max(states)]
+            self.assertLess(abs(energy(end) - E0) / E0, 1e-12)
+            for a, b in zip(states[0.0], end):
+                self.assertEqual(a.omega, b.omega)
+        result("extreme_" + name, pairs=pairs, momentum_error=worst, energy_rise=rise)
 
     def test_elasticFrictionless(self):
         self.run_scene("e1_mu0", 1.0, 0.0, 2500, 0.001, 1.0, 1e-3)
@@ -331,7 +348,7 @@ class ExtremeParameters(Stability):
         self.run_scene("rho_ratio_1e6", 0.9, 0.3, 2500e6, 0.001, 1.0, 1e-3)
 
     def test_diameterRatio100(self):
-        self.run_scene("d_ratio_100", 0.9, 0.3, 2500, 0.1, 1.0, 1e-3)
+        self.run_scene("d_ratio_100", 0.9, 0.3, 2500, 0.1, 1.0, 1e-3, pairsExpected=None)
 
     def test_hundredDiametersPerStep(self):
         # 1e3 m/s closing, dt such that the relative displacement is 100 d
