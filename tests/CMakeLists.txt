@@ -57,6 +57,14 @@ function(tc_solver_test module class)
         ENVIRONMENT "TC_TEST_WORK=${TC_CASES_DIR}")
 endfunction()
 
+# Published data through the solver (tests/solver/test_validation.py)
+add_test(NAME validation.KharazReboundAngles
+    COMMAND ${TC_PYTHON} -m unittest -v test_validation.KharazReboundAngles
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/solver)
+set_tests_properties(validation.KharazReboundAngles PROPERTIES
+    LABELS "solver;validation"
+    ENVIRONMENT "TC_TEST_WORK=${TC_CASES_DIR}")
+
 tc_solver_test(test_badInput BadInput)
 
 foreach(class HeadOn ObliquePairs WallAngles SymmetryPlanes Bouncing NewtonsCradle FastPair
