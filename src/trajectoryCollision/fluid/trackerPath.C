@@ -229,17 +229,17 @@ Foam::trajectoryCollisionDetail::trackerCells::leave
     // The first face the move reaches (area pointing out of the cell)
     exit out;
     label through = -1;
+    // (compared before dividing: a move of a parcel at rest can be so
+    // short that the fraction of a far face overflows)
     const auto reach = [&](const vector& centre, const vector& area, label j)
     {
         const scalar towards = d & area;
-        if (towards > 0)
+        if (!(towards > 0)) return;
+        const scalar ahead = max((centre - x) & area, scalar(0));
+        if (ahead < out.fraction*towards)
         {
-            const scalar fraction = max(((centre - x) & area)/towards, scalar(0));
-            if (fraction < out.fraction)
-            {
-                out.fraction = fraction;
-                through = j;
-            }
+            out.fraction = ahead/towards;
+            through = j;
         }
     };
     if (c.halo >= 0)
