@@ -141,6 +141,10 @@ struct HistoryEntry
 };
 
 //- Counts of one step.
+//- How a count of the step combines with another's (over the steps of a
+//  run, over the processors of a decomposed step)
+enum class Combined { sum, max };
+
 struct StepStatistics
 {
     long pairCollisions = 0;
@@ -161,23 +165,42 @@ struct StepStatistics
                                   //   collisions and resting contacts
     double energyDissipated = 0;  //!< kinetic, translational + rotational
 
+    //- The one list of the counts: visit(v, s...) calls v(name, rule,
+    //  s.count...) for each count, with the same count of every s (one or
+    //  more statistics); name: the count's column in the plugin's report
+    //  (collisions.dat), rule: how it combines. +=, the sum over the
+    //  processors and the report all go through it.
+    template<class Visitor, class... Stats>
+    static void visit(Visitor&& v, Stats&... s)
+    {
+        const Combined sum = Combined::sum, max = Combined::max;
+        v("pair", sum, s.pairCollisions...);
+        v("wall", sum, s.wallCollisions...);
+        v("capped", sum, s.cappedEvents...);
+        v("tc", sum, s.elasticByTC...);
+        v("bias", sum, s.overlapBias...);
+        v("wallOverlaps", sum, s.wallOverlaps...);
+        v("resting", sum, s.restingContacts...);
+        v("sweeps", max, s.restingSweeps...);
+        v("redone", sum, s.restingRedone...);
+        v("unsolved", sum, s.restingUnsolved...);
+        v("restingAcross", sum, s.restingAcross...);
+        v("settled", sum, s.settled...);
+        v("maxEvents", max, s.maxEventsOfOneBody...);
+        v("cluster", max, s.largestCluster...);
+        v("dissipated", sum, s.energyDissipated...);
+    }
+
     StepStatistics& operator+=(const StepStatistics& s)
     {
-        pairCollisions += s.pairCollisions;
-        wallCollisions += s.wallCollisions;
-        cappedEvents += s.cappedEvents;
-        elasticByTC += s.elasticByTC;
-        overlapBias += s.overlapBias;
-        wallOverlaps += s.wallOverlaps;
-        restingContacts += s.restingContacts;
-        restingSweeps = std::max(restingSweeps, s.restingSweeps);
-        restingRedone += s.restingRedone;
-        restingUnsolved += s.restingUnsolved;
-        restingAcross += s.restingAcross;
-        settled += s.settled;
-        maxEventsOfOneBody = std::max(maxEventsOfOneBody, s.maxEventsOfOneBody);
-        largestCluster = std::max(largestCluster, s.largestCluster);
-        energyDissipated += s.energyDissipated;
+        visit
+        (
+            [](const char*, Combined rule, auto& a, const auto& b)
+            {
+                a = rule == Combined::sum ? a + b : std::max(a, b);
+            },
+            *this, s
+        );
         return *this;
     }
 };

@@ -6,6 +6,9 @@
 #include "trajectoryReport.H"
 #include "OSspecific.H"
 
+#include <cstring>
+#include <type_traits>
+
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
 namespace
@@ -88,6 +91,34 @@ Foam::trajectoryReport::trajectoryReport
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+Foam::trajectoryReport::column Foam::trajectoryReport::statColumn
+(
+    const hardSphere::StepStatistics& st,
+    const char* field,
+    column c
+)
+{
+    hardSphere::StepStatistics::visit
+    (
+        [&](const char* name, hardSphere::Combined, const auto& v)
+        {
+            if (std::strcmp(name, field) != 0) return;
+            if constexpr (std::is_integral<std::decay_t<decltype(v)>>::value)
+            {
+                c.count = v;
+            }
+            else
+            {
+                c.isCount = false;
+                c.value = v;
+            }
+        },
+        st
+    );
+    return c;
+}
+
+
 std::vector<Foam::trajectoryReport::column> Foam::trajectoryReport::columns
 (
     const hardSphere::StepStatistics& s,
@@ -105,30 +136,37 @@ std::vector<Foam::trajectoryReport::column> Foam::trajectoryReport::columns
     {
         return column{name, false, 0, v, label, when, unit, scale};
     };
+    auto stat = [](const hardSphere::StepStatistics& st, const char* field,
+                   const char* name, const char* label, shown when)
+    {
+        return statColumn(st, field, column{name, true, 0, 0, label, when, "", 1});
+    };
     const shown A = shown::always, N = shown::never, R = shown::resting;
     const shown G = shown::gravity, P = shown::parallel;
+    column dissipated = stat(s, "dissipated", "dissipated", "dissipated", A);
+    dissipated.unit = " J";
     return
     {
         value("time", time_.value(), "", N, "", 1),
-        count("pair", s.pairCollisions, "pair", A),
-        count("wall", s.wallCollisions, "wall", A),
-        count("maxEvents", s.maxEventsOfOneBody, "most events of one parcel", A),
-        count("capped", s.cappedEvents, "capped", A),
-        count("tc", s.elasticByTC, "TC", A),
-        count("bias", s.overlapBias, "overlap bias", A),
-        value("dissipated", s.energyDissipated, "dissipated", A, " J", 1),
-        count("wallOverlaps", s.wallOverlaps, "wall overlaps", A),
-        count("sumPair", t.pairCollisions, "", N),
-        count("sumWall", t.wallCollisions, "", N),
-        count("sumCapped", t.cappedEvents, "", N),
-        count("sumTc", t.elasticByTC, "", N),
-        count("sumBias", t.overlapBias, "", N),
-        value("sumDissipated", t.energyDissipated, "", N, "", 1),
-        count("resting", s.restingContacts, "resting", R),
-        count("sweeps", s.restingSweeps, "sweeps", R),
+        stat(s, "pair", "pair", "pair", A),
+        stat(s, "wall", "wall", "wall", A),
+        stat(s, "maxEvents", "maxEvents", "most events of one parcel", A),
+        stat(s, "capped", "capped", "capped", A),
+        stat(s, "tc", "tc", "TC", A),
+        stat(s, "bias", "bias", "overlap bias", A),
+        dissipated,
+        stat(s, "wallOverlaps", "wallOverlaps", "wall overlaps", A),
+        stat(t, "pair", "sumPair", "", N),
+        stat(t, "wall", "sumWall", "", N),
+        stat(t, "capped", "sumCapped", "", N),
+        stat(t, "tc", "sumTc", "", N),
+        stat(t, "bias", "sumBias", "", N),
+        stat(t, "dissipated", "sumDissipated", "", N),
+        stat(s, "resting", "resting", "resting", R),
+        stat(s, "sweeps", "sweeps", "sweeps", R),
         value("cpu", cpu, "cpu", A, " ms", 1e3),
-        count("redone", s.restingRedone, "guard redone", R),
-        count("unsolved", s.restingUnsolved, "unsolved", R),
+        stat(s, "redone", "redone", "guard redone", R),
+        stat(s, "unsolved", "unsolved", "unsolved", R),
         value("cpuMin", p.parallel ? p.cpuMin : cpu, "cpu min", P, " ms", 1e3),
         value("cpuMax", p.parallel ? p.cpuMax : cpu, "cpu max", P, " ms", 1e3),
         count("replicated", p.parallel && !p.halo, "replicated", P),
@@ -139,8 +177,8 @@ std::vector<Foam::trajectoryReport::column> Foam::trajectoryReport::columns
         count("bytesMax", p.bytesMax, "", N),
         count("facesMax", p.facesMax, "most wall faces", P),
         count("tainted", p.tainted, "tainted", P),
-        count("cluster", s.largestCluster, "largest cluster", A),
-        count("settled", s.settled, "settled", G),
+        stat(s, "cluster", "cluster", "largest cluster", A),
+        stat(s, "settled", "settled", "settled", G),
         value("exchangeMax", p.exchangeMax, "exchanges max", P, " ms", 1e3),
         value("cpuMeanMin", p.cpuMeanMin, "", N, "", 1),
         value("cpuMeanMax", p.cpuMeanMax, "", N, "", 1),

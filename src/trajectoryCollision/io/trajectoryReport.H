@@ -103,6 +103,15 @@ class trajectoryReport
             scalar logScale;
         };
 
+        //- Column c with the count of st named field
+        //  (hardSphere::StepStatistics::visit): a real value if not whole
+        static column statColumn
+        (
+            const hardSphere::StepStatistics& st,
+            const char* field,
+            column c
+        );
+
         //- The columns of a row, in their order (the log line's order too)
         std::vector<column> columns
         (

@@ -354,7 +354,8 @@ struct packedEvent
     void reduceTogether(labelList& values, const List<combined>& rules);
     void reduceTogether(scalarList& values, const List<combined>& rules);
 
-    //- The step's counts summed over the processors (the largest of the
+    //- The step's counts combined over the processors, each by its rule
+    //  (hardSphere::StepStatistics::visit: sums, and the largest of the
     //  largest: events of one parcel, sweeps, cluster (its own parcels and
     //  copies)); each processor counted its own parcels' events. extra:
     //  more figures to combine in the same reduction (by their rules).

@@ -8,6 +8,9 @@
 
 #include "parcelExchange.H"
 #include "PstreamReduceOps.H"
+#include "DynamicList.H"
+
+#include <type_traits>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -80,40 +83,45 @@ void Foam::trajectoryCollisionDetail::sumOverProcessors
     const List<combined>& rules
 )
 {
-    const combined sum = combined::sum, max = combined::max;
-    labelList figures
-    ({
-        label(s.pairCollisions), label(s.wallCollisions), label(s.cappedEvents),
-        label(s.elasticByTC), label(s.overlapBias), label(s.wallOverlaps),
-        label(s.restingContacts), label(s.restingRedone),
-        label(s.restingUnsolved), label(s.settled),
-        label(s.maxEventsOfOneBody), label(s.restingSweeps),
-        label(s.largestCluster)
-    });
-    List<combined> how
-    ({
-        sum, sum, sum, sum, sum, sum, sum, sum, sum, sum, max, max, max
-    });
+    // The whole counts of the statistics (hardSphere::StepStatistics::
+    // visit), each by its rule, then the extra figures
+    DynamicList<label> figures;
+    DynamicList<combined> how;
+    hardSphere::StepStatistics::visit
+    (
+        [&](const char*, hardSphere::Combined rule, const auto& c)
+        {
+            if constexpr (std::is_integral<std::decay_t<decltype(c)>>::value)
+            {
+                figures.append(label(c));
+                how.append
+                (
+                    rule == hardSphere::Combined::sum ? combined::sum : combined::max
+                );
+            }
+        },
+        s
+    );
     const label n = figures.size();
     figures.append(extra);
     how.append(rules);
-    reduceTogether(figures, how);
-    s.pairCollisions = figures[0];
-    s.wallCollisions = figures[1];
-    s.cappedEvents = figures[2];
-    s.elasticByTC = figures[3];
-    s.overlapBias = figures[4];
-    s.wallOverlaps = figures[5];
-    s.restingContacts = figures[6];
-    s.restingRedone = figures[7];
-    s.restingUnsolved = figures[8];
-    s.settled = figures[9];
-    s.maxEventsOfOneBody = figures[10];
-    s.restingSweeps = figures[11];
-    s.largestCluster = figures[12];
-    forAll(extra, k)
+    labelList all(figures);
+    reduceTogether(all, List<combined>(how));
+    label k = 0;
+    hardSphere::StepStatistics::visit
+    (
+        [&](const char*, hardSphere::Combined, auto& c)
+        {
+            if constexpr (std::is_integral<std::decay_t<decltype(c)>>::value)
+            {
+                c = all[k++];
+            }
+        },
+        s
+    );
+    forAll(extra, m)
     {
-        extra[k] = figures[n + k];
+        extra[m] = all[n + m];
     }
 }
 

@@ -60,19 +60,18 @@ inline bool haloVerdict
 {
     labelList verdict
     ({
-        faults, label(stats.restingAcross), h.copies, h.copies, h.bytesSent,
-        tainted, held, nMine, nMine
+        faults, h.copies, h.copies, h.bytesSent, tainted, held, nMine, nMine
     });
     const combined sum = combined::sum, max = combined::max, min = combined::min;
-    sumOverProcessors(stats, verdict, {sum, sum, sum, max, max, sum, max, min, max});
-    across = verdict[1];
-    figures.copies = verdict[2];
-    figures.copiesMax = verdict[3];
-    figures.bytesMax = verdict[4];
-    figures.tainted = verdict[5];
-    figures.facesMax = verdict[6];
-    figures.ownMin = verdict[7];
-    figures.ownMax = verdict[8];
+    sumOverProcessors(stats, verdict, {sum, sum, max, max, sum, max, min, max});
+    across = stats.restingAcross;
+    figures.copies = verdict[1];
+    figures.copiesMax = verdict[2];
+    figures.bytesMax = verdict[3];
+    figures.tainted = verdict[4];
+    figures.facesMax = verdict[5];
+    figures.ownMin = verdict[6];
+    figures.ownMax = verdict[7];
     figures.restingAcross = across;
     return verdict[0] == 0 && across == 0;
 }
