@@ -78,25 +78,20 @@ namespace
     //  (role 0: its first, 1: its second)
     struct routedContact
     {
-        packedContact contact;
+        restartContact record;
         label role;
 
         template<class Record, class Visitor>
         static void visit(Record& r, Visitor& v)
         {
-            packedContact::visit(r.contact, v);
+            restartContact::visit(r.record, v);
             v(r.role);
         }
     };
 
-    hardSphere::ContactKey keyOf(const packedContact& r)
+    const hardSphere::ContactKey& keyOf(const restartContact& r)
     {
-        hardSphere::ContactKey k;
-        k.first = {r.firstProc, r.firstId};
-        k.second = {r.secondProc, r.secondId};
-        k.face = r.face;
-        k.image = int(r.image);
-        return k;
+        return r.contact.key;
     }
 
     //- Records to their processors (sendRecords), the bytes not counted
@@ -112,15 +107,15 @@ namespace
     //  identity if it has the contact's centre, else the lowest of those
     //  with that centre (another decomposition numbers the faces
     //  otherwise); dropped when no face has it
-    std::vector<packedContact> locatedWalls
+    std::vector<restartContact> locatedWalls
     (
-        const std::vector<packedContact>& walls,
+        const std::vector<restartContact>& walls,
         const std::vector<hardSphere::WallFace>& own,
         label& dropped
     )
     {
-        List<std::vector<packedContact>> contactsTo(Pstream::nProcs());
-        for (const packedContact& r : walls)
+        List<std::vector<restartContact>> contactsTo(Pstream::nProcs());
+        for (const restartContact& r : walls)
         {
             contactsTo[directoryOf(keyOf(toEigen(r.faceCentre)))].push_back(r);
         }
@@ -137,8 +132,8 @@ namespace
         {
             byCentre[keyOf(toEigen(f.centre))].push_back(f.id);
         }
-        std::vector<packedContact> located;
-        for (packedContact r : flattened(route(contactsTo)))
+        std::vector<restartContact> located;
+        for (restartContact r : flattened(route(contactsTo)))
         {
             const auto found = byCentre.find(keyOf(toEigen(r.faceCentre)));
             if (found == byCentre.end())
@@ -147,9 +142,10 @@ namespace
                 continue;
             }
             const std::vector<label>& ids = found->second;
-            if (std::find(ids.begin(), ids.end(), r.face) == ids.end())
+            std::int64_t& face = r.contact.key.face;
+            if (std::find(ids.begin(), ids.end(), face) == ids.end())
             {
-                r.face = *std::min_element(ids.begin(), ids.end());
+                face = *std::min_element(ids.begin(), ids.end());
             }
             located.push_back(r);
         }
@@ -158,24 +154,24 @@ namespace
 
     //- The contacts read, the wall contacts' faces found on this mesh
     //  (dropped: those whose face is not found)
-    std::vector<packedContact> locatedContacts
+    std::vector<restartContact> locatedContacts
     (
         const packedRecords& read,
         const std::vector<hardSphere::WallFace>& own,
         label& dropped
     )
     {
-        std::vector<packedContact> located, walls;
-        for (label i = 0; i < nRecords<packedContact>(read); ++i)
+        std::vector<restartContact> located, walls;
+        for (label i = 0; i < nRecords<restartContact>(read); ++i)
         {
-            const packedContact r = unpack<packedContact>(read, i);
-            (r.face >= 0 ? walls : located).push_back(r);
+            const restartContact r = unpack<restartContact>(read, i);
+            (r.contact.key.wall() ? walls : located).push_back(r);
         }
         label anyWalls = walls.size();
         reduce(anyWalls, sumOp<label>());
         if (anyWalls)
         {
-            const std::vector<packedContact> w =
+            const std::vector<restartContact> w =
                 locatedWalls(walls, own, dropped);
             located.insert(located.end(), w.begin(), w.end());
         }
@@ -219,7 +215,7 @@ namespace
     //  copies a serial case's file to every processor, and duplicates are
     //  the same contact) to the processor of its parcel, if any holds it;
     //  counted: the contacts of which it is the first parcel's directory
-    List<std::vector<packedContact>> delivered
+    List<std::vector<restartContact>> delivered
     (
         const parcelDirectory& directory,
         std::vector<routedContact>& routed,
@@ -228,11 +224,11 @@ namespace
     {
         const auto before = [](const routedContact& a, const routedContact& b)
         {
-            const hardSphere::ContactKey ka = keyOf(a.contact), kb = keyOf(b.contact);
+            const hardSphere::ContactKey ka = keyOf(a.record), kb = keyOf(b.record);
             return ka < kb || (ka == kb && a.role < b.role);
         };
         std::stable_sort(routed.begin(), routed.end(), before);
-        List<std::vector<packedContact>> deliverTo(Pstream::nProcs());
+        List<std::vector<restartContact>> deliverTo(Pstream::nProcs());
         for (std::size_t i = 0; i < routed.size(); ++i)
         {
             if (i > 0 && !before(routed[i - 1], routed[i]))
@@ -240,13 +236,13 @@ namespace
                 continue;   // (a duplicate)
             }
             const routedContact& r = routed[i];
-            const hardSphere::ContactKey k = keyOf(r.contact);
+            const hardSphere::ContactKey& k = keyOf(r.record);
             counted += r.role == 0;
             const label proc =
                 directory.processorOf(r.role == 0 ? k.first : k.second);
             if (proc >= 0)
             {
-                deliverTo[proc].push_back(r.contact);
+                deliverTo[proc].push_back(r.record);
             }
         }
         return deliverTo;
@@ -269,7 +265,7 @@ void Foam::trajectoryRestart::load
 
     // The contacts read here, the wall contacts' faces found on this mesh
     label dropped = 0;
-    const std::vector<packedContact> located =
+    const std::vector<restartContact> located =
         locatedContacts(read_, faces_.own(), dropped);
     read_ = packedRecords();
 
@@ -281,7 +277,7 @@ void Foam::trajectoryRestart::load
         idsTo[directoryOf(bodies[k].id)].push_back({bodies[k].id});
     }
     List<std::vector<routedContact>> contactsTo(nProcs);
-    for (const packedContact& r : located)
+    for (const restartContact& r : located)
     {
         const hardSphere::ContactKey k = keyOf(r);
         contactsTo[directoryOf(k.first)].push_back({r, 0});
@@ -293,19 +289,15 @@ void Foam::trajectoryRestart::load
     const parcelDirectory directory(route(idsTo));
     std::vector<routedContact> routed = flattened(route(contactsTo));
     label counted = 0;
-    const List<std::vector<packedContact>> deliverTo =
+    const List<std::vector<restartContact>> deliverTo =
         delivered(directory, routed, counted);
 
     // This processor's: the contacts of its parcels (a pair of two of them
     // comes twice)
     std::vector<hardSphere::CarriedContact> carried;
-    for (const packedContact& r : flattened(route(deliverTo)))
+    for (const restartContact& r : flattened(route(deliverTo)))
     {
-        hardSphere::CarriedContact c;
-        c.key = keyOf(r);
-        c.normalImpulse = r.normalImpulse;
-        c.tangentImpulse = toEigen(r.tangentImpulse);
-        carried.push_back(c);
+        carried.push_back(r.contact);
     }
     resolver_.carried().load(carried);     // (by key: a pair once)
     report(counted, dropped);

@@ -22,6 +22,35 @@ namespace Foam
 }
 
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+    using namespace Foam;
+    using namespace Foam::trajectoryCollisionDetail;
+
+    //- A contact of the file: its line of bodies, of impulses, its centre
+    restartContact recordOf
+    (
+        const FixedList<label, 6>& b,
+        const FixedList<scalar, 4>& J,
+        const vector& centre
+    )
+    {
+        restartContact r;
+        hardSphere::ContactKey& k = r.contact.key;
+        k.first = {b[0], b[1]};
+        k.second = {b[2], b[3]};
+        k.face = b[4];
+        k.image = int(b[5]);
+        r.contact.normalImpulse = J[0];
+        r.contact.tangentImpulse = hardSphere::Vector(J[1], J[2], J[3]);
+        r.faceCentre = centre;
+        return r;
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::trajectoryRestart::trajectoryRestart
@@ -103,34 +132,27 @@ bool Foam::trajectoryRestart::readData(Istream& is)
                 << " impulses" << exit(FatalIOError);
         }
     }
-    setSize<packedContact>(read_, n);
+    setSize<restartContact>(read_, n);
     for (label i = 0; i < n; ++i)
     {
-        const FixedList<label, 6>& b = bodies[i];
-        const FixedList<scalar, 4>& J = impulses[i];
-        const packedContact r
-        {
-            b[0], b[1], b[2], b[3], b[4], b[5],
-            J[0], vector(J[1], J[2], J[3]), centres[i]
-        };
-        pack(r, read_, i);
+        pack(recordOf(bodies[i], impulses[i], centres[i]), read_, i);
     }
     return true;
 }
 
 
-std::vector<Foam::trajectoryCollisionDetail::packedContact>
+std::vector<Foam::trajectoryCollisionDetail::restartContact>
 Foam::trajectoryRestart::written() const
 {
     using namespace trajectoryCollisionDetail;
 
-    std::vector<packedContact> records;
+    std::vector<restartContact> records;
     if (!loaded_)
     {
         // Written before the first step (no step has taken them): as read
-        for (label i = 0; i < nRecords<packedContact>(read_); ++i)
+        for (label i = 0; i < nRecords<restartContact>(read_); ++i)
         {
-            records.push_back(unpack<packedContact>(read_, i));
+            records.push_back(unpack<restartContact>(read_, i));
         }
         return records;
     }
@@ -153,11 +175,7 @@ Foam::trajectoryRestart::written() const
         }
         records.push_back
         ({
-            label(k.first.origin), label(k.first.index),
-            label(k.second.origin), label(k.second.index),
-            label(k.face), label(k.image),
-            c.normalImpulse, toFoam(c.tangentImpulse),
-            face ? toFoam(face->centre) : vector(Zero)
+            c, face ? toFoam(face->centre) : vector(Zero)
         });
     }
     return records;
@@ -171,14 +189,17 @@ bool Foam::trajectoryRestart::writeData(Ostream& os) const
     DynamicList<FixedList<label, 6>> bodies;
     DynamicList<FixedList<scalar, 4>> impulses;
     DynamicList<vector> centres;
-    for (const packedContact& r : written())
+    for (const restartContact& r : written())
     {
-        bodies.append({r.firstProc, r.firstId, r.secondProc, r.secondId, r.face, r.image});
-        impulses.append
+        const hardSphere::ContactKey& k = r.contact.key;
+        bodies.append
         ({
-            r.normalImpulse, r.tangentImpulse.x(), r.tangentImpulse.y(),
-            r.tangentImpulse.z()
+            label(k.first.origin), label(k.first.index),
+            label(k.second.origin), label(k.second.index),
+            label(k.face), label(k.image)
         });
+        const hardSphere::Vector& Jt = r.contact.tangentImpulse;
+        impulses.append({r.contact.normalImpulse, Jt.x(), Jt.y(), Jt.z()});
         centres.append(r.faceCentre);
     }
 

@@ -63,20 +63,20 @@ namespace Foam
 namespace trajectoryCollisionDetail
 {
 
-//- A carried resting contact, as it travels between the processors
-struct packedContact
+//- A carried resting contact as a restart reads, routes and writes it:
+//  the contact (its record, packedCarried) and its wall face's centre
+//  ((0 0 0) for a pair), by which a face is found when another
+//  decomposition numbers the faces otherwise
+struct restartContact
 {
-    label firstProc, firstId, secondProc, secondId, face, image;
-    scalar normalImpulse;
-    vector tangentImpulse;
-    vector faceCentre;
+    hardSphere::CarriedContact contact;
+    vector faceCentre = Zero;
 
     template<class Record, class Visitor>
     static void visit(Record& r, Visitor& v)
     {
-        v(r.firstProc); v(r.firstId); v(r.secondProc); v(r.secondId);
-        v(r.face); v(r.image);
-        v(r.normalImpulse); v(r.tangentImpulse); v(r.faceCentre);
+        packedCarried::visit(r, v);
+        v(r.faceCentre);
     }
 };
 
@@ -125,7 +125,7 @@ private:
 
         //- The contacts written: before the first step those read, as they
         //  were, else the carried contacts of this processor's parcels
-        std::vector<trajectoryCollisionDetail::packedContact> written() const;
+        std::vector<trajectoryCollisionDetail::restartContact> written() const;
 
 
 public:

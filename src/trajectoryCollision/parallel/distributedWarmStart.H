@@ -56,27 +56,6 @@ namespace Foam
 namespace trajectoryCollisionDetail
 {
 
-//- A carried resting contact as it travels between the processors (the
-//  identities as labels)
-struct packedCarried
-{
-    hardSphere::CarriedContact contact;
-
-    template<class Record, class Visitor>
-    static void visit(Record& r, Visitor& v)
-    {
-        v(r.contact.key.first.origin);
-        v(r.contact.key.first.index);
-        v(r.contact.key.second.origin);
-        v(r.contact.key.second.index);
-        v(r.contact.key.face);
-        v(r.contact.key.image);
-        v(r.contact.normalImpulse);
-        v(r.contact.tangentImpulse);
-    }
-};
-
-
 class distributedWarmStart
 {
     //- Does every processor hold every carried contact?

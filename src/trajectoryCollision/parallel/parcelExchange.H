@@ -4,11 +4,13 @@
 
 Description
     The records that travel between the processors and their exchanges: a
-    parcel (packedParcel), a first prediction (packedEvent); every
-    processor's records to all (a replicated step: all parcels, the shared
-    first predictions), records point to point (the halo's, haloExchange.H),
-    wall impacts to the processor of their face, and the step's counts
-    summed over the processors.
+    parcel (packedParcel), its identity (packedIdentity), a first
+    prediction (packedEvent), a carried resting contact (packedCarried,
+    the one record of a carried contact); every processor's records to all
+    (a replicated step: all parcels, the shared first predictions), records
+    point to point (the halo's, haloExchange.H), wall impacts to the
+    processor of their face, and the step's counts combined over the
+    processors (processorReductions.C).
 
     A record travels as two fields, its scalars and its labels (labels as
     labels: exact for any value of a 32- or 64-bit label). Its fields and
@@ -79,6 +81,30 @@ struct packedIdentity
     {
         v(r.id.origin);
         v(r.id.index);
+    }
+};
+
+
+//- A carried resting contact (the core's CarriedContact), as it travels
+//  (the identities as labels): a resting parcel's contacts that follow it
+//  to another processor (distributedWarmStart.H), all of them to all
+//  before a replicated step, and, with its face's centre, a contact read
+//  at a restart on its way to its parcels' processors (trajectoryRestart.H)
+struct packedCarried
+{
+    hardSphere::CarriedContact contact;
+
+    template<class Record, class Visitor>
+    static void visit(Record& r, Visitor& v)
+    {
+        v(r.contact.key.first.origin);
+        v(r.contact.key.first.index);
+        v(r.contact.key.second.origin);
+        v(r.contact.key.second.index);
+        v(r.contact.key.face);
+        v(r.contact.key.image);
+        v(r.contact.normalImpulse);
+        v(r.contact.tangentImpulse);
     }
 };
 
