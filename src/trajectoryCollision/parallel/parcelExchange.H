@@ -85,11 +85,8 @@ struct packedIdentity
 };
 
 
-//- A carried resting contact (the core's CarriedContact), as it travels
-//  (the identities as labels): a resting parcel's contacts that follow it
-//  to another processor (distributedWarmStart.H), all of them to all
-//  before a replicated step, and, with its face's centre, a contact read
-//  at a restart on its way to its parcels' processors (trajectoryRestart.H)
+//- A carried resting contact (the core's), as it travels: with its parcel
+//  (distributedWarmStart.H), or at a restart (trajectoryRestart.H)
 struct packedCarried
 {
     hardSphere::CarriedContact contact;
