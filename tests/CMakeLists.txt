@@ -57,6 +57,9 @@ function(tc_solver_test module class)
         ENVIRONMENT "TC_TEST_WORK=${TC_CASES_DIR}")
 endfunction()
 
+# The stock hopper's first steps (the long runs: test_hopper.py, label long)
+tc_solver_test(test_hopperStart HopperStart)
+
 # Published data through the solver (tests/solver/test_validation.py)
 add_test(NAME validation.KharazReboundAngles
     COMMAND ${TC_PYTHON} -m unittest -v test_validation.KharazReboundAngles

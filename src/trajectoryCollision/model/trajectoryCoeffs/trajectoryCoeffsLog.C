@@ -76,9 +76,11 @@ void Foam::trajectoryCoeffs::log
         Info<< "as the cloud keeps it (sortInterval 0)" << nl;
     }
     Info<< "    trajectory paths: "
-        << (gravity ? "ballistic under gravity with buoyancy, g (1 - rho_c/rho)"
-                      " (applied by this model through f; the gravity force"
-                      " is off during the track)"
+        << (gravity ? "parabolas under each parcel's forces (gravity with"
+                      " buoyancy, g (1 - rho_c/rho); with drag, the tracker's"
+                      " change of its velocity over the step); the tracker"
+                      " moves every parcel with all its forces, the"
+                      " collisions' change of its velocity goes in through f"
                     : "straight, with the velocity at the start of the step")
         << nl;
     if (wallPatches.empty())
