@@ -15,7 +15,9 @@ resting contacts, and the model's CPU per step (collisions.dat); for
 pairCollision (pairSpringSliderDashpot, E = 1e8 Pa, alpha 0.076 for
 e = 0.9, its own sub-cycles) and none: the solver's CPU. The bed as it
 ends: the height of its centre of mass and of its top (the mean of the 20
-highest centres) in diameters, and the fastest sphere. Writes the table to
+highest centres) in diameters, and the fastest sphere. Then the same scene
+with the front and back as symmetry planes, treated as a mirror, as hard
+walls, or left to the patch interaction. Writes the tables to
 --out and a plot of the counts per step next to it. Needs the environment of
 etc/bashrc.
 """
@@ -59,24 +61,37 @@ def cpu(log):
     return out
 
 
-def run(work, model, parcels, end):
-    coeffs = {"trajectory": dict(LAW, walls={"walls": dict(LAW)}),
+# The front and back (y) as symmetry planes instead of walls: how the model
+# may treat them (walls entries of the patches ySymmetry0/1)
+SYMMETRY = {
+    "mirror": {"walls": dict(LAW), "\"ySymmetry.*\"": {"e": 1, "mu": 0}},
+    "hard walls": {"walls": dict(LAW), "\"ySymmetry.*\"": dict(LAW)},
+    "patch interaction": {"walls": dict(LAW)},
+}
+
+
+def run(work, model, parcels, end, symmetry=None):
+    coeffs = {"trajectory": dict(LAW, walls=SYMMETRY[symmetry] if symmetry else {"walls": dict(LAW)}),
               "pairCollision": pair_collision_coeffs(0.3 * D, 0.076, LAW["mu"]),
               "none": {}}[model]
     cells = (10, 3, 30)
-    case = BoxCase(os.path.join(work, model), size=SIZE, cells=cells, deltaT=DT, endTime=end,
+    name = model + ("_" + symmetry.replace(" ", "") if symmetry else "")
+    case = BoxCase(os.path.join(work, name), size=SIZE, cells=cells, deltaT=DT, endTime=end,
                    writeInterval=int(round(end / DT)), g=(0, 0, -9.81), forces=["gravity"],
-                   collisionModel=model, coeffs=coeffs,
+                   collisionModel=model, coeffs=coeffs, symmetry="y" if symmetry else "",
                    patchInteraction={"type": "standardWallInteraction", "e": LAW["e"], "mu": LAW["mu"]})
     t0 = time.time()
     states = case.run(parcels)
     wall = time.time() - t0
     last = states[max(states)]
     z = sorted(p.x[2] for p in last)
+    # how far the spheres reach into the front and back (y = 0, y = Ly)
+    into = max(max(D / 2 - p.x[1], p.x[1] - (SIZE[1] - D / 2)) for p in last) / (D / 2)
     steps = cpu(case.log)
     res = dict(model=model, wall=wall, cpu=steps[-1][1] if steps else float("nan"),
                centre=sum(z) / len(z) / D, top=sum(z[-20:]) / 20 / D,
-               fastest=max(sum(u * u for u in p.U) ** 0.5 for p in last), steps=steps)
+               fastest=max(sum(u * u for u in p.U) ** 0.5 for p in last), steps=steps,
+               into=into)
     if model == "trajectory":
         res["rows"] = read_collisions(case)
     return res
@@ -112,6 +127,21 @@ def table(results, n, end, elapsed):
         L.append("| %g-%g | %.0f | %.0f | %.0f | %.0f | %.2f |" % (
             a, b, mean("pair"), mean("wall"), mean("tc"), mean("resting"), 1e3 * mean("cpu")))
     L += ["", "![collisions per step of the landing](denseLanding.png)", ""]
+    sym = results.get("symmetry")
+    if sym:
+        L += ["The front and back as symmetry planes (the same scene; every other face a wall): "
+              "listed in `walls` as a mirror (`e 1; mu 0;`), listed as hard walls (the walls' "
+              "law), or left to the patch interaction (the parcel's centre reflected). Into the "
+              "planes: the deepest a sphere's surface reaches beyond a plane at the end, in radii "
+              "(a mirror image overlapping its sphere).", "",
+              "| front and back | model CPU [s] | pair collisions | centre of mass [d] | top [d] "
+              "| into the planes [r] |", "|---|---:|---:|---:|---:|---:|"]
+        for k, r in sym.items():
+            rows = r["rows"]
+            L.append("| %s | %.2f | %d | %.2f | %.2f | %.2f |" % (
+                k, sum(x.get("cpu", 0) for x in rows), rows[-1]["sumPair"], r["centre"], r["top"],
+                r["into"]))
+        L.append("")
     return "\n".join(L) + "\n"
 
 
@@ -158,9 +188,14 @@ def main():
     for m in ["trajectory", "none"] + ([] if args.noPair else ["pairCollision"]):
         print("denseLanding: %s" % m, flush=True)
         results[m] = run(args.work, m, parcels, args.end)
+    sym = {}
+    for k in SYMMETRY:
+        print("denseLanding: symmetry planes, %s" % k, flush=True)
+        sym[k] = run(args.work, "trajectory", parcels, args.end, symmetry=k)
     out = os.path.abspath(args.out)
     os.makedirs(os.path.dirname(out), exist_ok=True)
     plot(results, os.path.join(os.path.dirname(out), "denseLanding.png"))
+    results["symmetry"] = sym
     text = table(results, args.spheres, args.end, time.time() - t0)
     open(out, "w").write(text)
     print(text)
