@@ -121,6 +121,11 @@ foreach(class ParallelSerial Cyclic Restart BedRestart LargeIdentities CloudOrde
     tc_solver_test(test_parallel ${class})
     set_tests_properties(solver.${class} PROPERTIES LABELS "solver;parallel")
 endforeach()
+# A pile landing between hard walls, serially and on 2 ranks
+foreach(class PileOnRanks)
+    tc_solver_test(test_denseLanding ${class})
+    set_tests_properties(solver.${class} PROPERTIES LABELS "solver;parallel")
+endforeach()
 
 # Long suite (not in the default run): cmake -DTC_LONG_TESTS=ON, then
 # ./Alltest -L long

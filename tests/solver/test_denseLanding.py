@@ -1,0 +1,71 @@
+"""A pile landing between hard walls, serially and on 2 ranks (short; the
+study applications/studies/denseLanding.py runs the larger one).
+
+200 glass spheres of 1 mm dropped into a slab 20 x 6 x 60 mm (hard walls,
+e = 0.9, mu = 0.3, gravity, dt = 1e-4 s) for 0.4 s: they land by 0.3 s and
+rest. Checked, serially and decomposed in two slabs across the pile (the
+pile rests across the processor boundary, so its steps go replicated):
+- nothing lost, nothing outside the slab or below the floor;
+- the pile at rest: the collisions of the last 0.07 s are under 1 % of the
+  landing's (a hard-sphere pile at rest holds its contacts without impacts;
+  what remains are the short avalanches of its creep), and no sphere moves
+  faster than 1 mm/s at the end (its fall from the top took 1 m/s);
+- the decomposed pile is the serial one within the noise of a pile: the
+  heights of its centre of mass and of its top within 0.08 d (the round-off
+  of a decomposed mesh grows through the chaotic landing into a different
+  pile of the same statistics; measured 0.015 d and 0.035 d).
+"""
+
+import os
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "applications", "scripts"))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "applications", "studies"))
+from trajectoryCase import BoxCase  # noqa: E402
+from collisionsDat import read_collisions  # noqa: E402
+import denseLanding as dl  # noqa: E402
+
+WORK = os.environ.get("TC_TEST_WORK", tempfile.mkdtemp(prefix="trajectoryDenseLanding"))
+
+
+class PileOnRanks(unittest.TestCase):
+    def run_pile(self, nProcs):
+        end = 0.4
+        case = BoxCase(os.path.join(WORK, "PileOnRanks_%d" % nProcs), size=dl.SIZE, cells=(10, 3, 30),
+                       deltaT=dl.DT, endTime=end, writeInterval=int(round(end / dl.DT)),
+                       g=(0, 0, -9.81), forces=["gravity"],
+                       coeffs=dict(dl.LAW, walls={"walls": dict(dl.LAW)}))
+        states = case.run(dl.scene(200), nProcs=nProcs)
+        return states[max(states)], read_collisions(case)
+
+    def test_restsSeriallyAndOnRanks(self):
+        heights = {}
+        for nProcs in (1, 2):
+            last, rows = self.run_pile(nProcs)
+            self.assertEqual(len(last), 200)
+            r = dl.D / 2
+            for p in last:
+                self.assertGreater(p.x[2], r * (1 - 1e-6))
+                for a in range(3):
+                    self.assertGreater(p.x[a], r * (1 - 1e-6))
+                    self.assertLess(p.x[a], dl.SIZE[a] - r * (1 - 1e-6))
+            landing = sum(x["pair"] + x["wall"] for x in rows if x["time"] <= 0.33 + 1e-12)
+            rest = sum(x["pair"] + x["wall"] for x in rows if x["time"] > 0.33 + 1e-12)
+            fastest = max(sum(u * u for u in p.U) ** 0.5 for p in last)
+            z = sorted(p.x[2] for p in last)
+            heights[nProcs] = (sum(z) / len(z) / dl.D, sum(z[-20:]) / 20 / dl.D)
+            replicated = sum(x.get("replicated", 0) for x in rows)
+            print("RESULT pileOnRanks nProcs=%d landing=%d rest=%d fastest=%.2g centre=%.3f top=%.3f "
+                  "replicated=%d" % ((nProcs, landing, rest, fastest) + heights[nProcs] + (replicated,)))
+            self.assertGreater(landing, 1000)
+            self.assertLess(rest, 0.01 * landing)
+            self.assertLess(fastest, 1e-3)
+        for k in range(2):
+            self.assertAlmostEqual(heights[1][k], heights[2][k], delta=0.08)
+
+
+if __name__ == "__main__":
+    unittest.main()
