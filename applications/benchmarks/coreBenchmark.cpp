@@ -2,7 +2,7 @@
 // fraction, d = 1 mm, ~1 m/s, dt = 1e-4 s) in a walled box, for 1e3..1e5
 // spheres, with the model's switches, and at ten times the step (about
 // one diameter per step). Prints microseconds per body-step.
-// Not a test: a benchmark whose figures go to README.
+// Not a test: a benchmark whose figures go to doc/speed/core.md (docTable.py).
 #include "stepResolver.hpp"
 
 #include <chrono>

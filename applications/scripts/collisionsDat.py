@@ -5,7 +5,7 @@ postProcessing/<cloud>/trajectoryCollision/<startTime>/collisions.dat: '#'
 comment lines, the last of which names the columns ("# time pair wall
 maxEvents ..."), then one row of numbers per step. read_collisions gives
 the rows as dicts keyed by those names, so that no reader depends on the
-column numbers (README, "What the model writes").
+column numbers (doc/reference.md, "collisions.dat").
 
 Only the Python standard library is used.
 """

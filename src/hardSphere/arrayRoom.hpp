@@ -6,7 +6,7 @@
 // assign() to exactly the new size, so an array whose size creeps up
 // would move to fresh memory in every step that passes its largest size
 // so far. Fresh memory costs a page fault per 4 KiB when first touched
-// (10-15 us each measured on the virtual machine of README's tables: a
+// (10-15 us each measured on the virtual machine of doc/validation.md: a
 // reallocation of the 1e5-body arrays cost a whole step's work). These
 // leave room of an eighth when they must grow: untouched room costs
 // nothing, and the memory is reused by the steps after.

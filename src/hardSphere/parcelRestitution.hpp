@@ -1,5 +1,5 @@
 // hardSphere: the pair restitution of parcels of particles (coarse-grained
-// hard spheres), README "Parcels".
+// hard spheres), doc/theory.md, "Parcels".
 #pragma once
 
 #include <algorithm>

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Run the stability suite (and the parallel/restart checks) and print the
-README table from the RESULT lines the tests print.
+table of doc/stability/stability.md from the RESULT lines the tests print
+(through applications/scripts/docTable.py, see doc/development.md).
 
     source etc/bashrc && /usr/bin/python3 tests/solver/stabilityTable.py
 """

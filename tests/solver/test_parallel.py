@@ -11,6 +11,7 @@ import os
 import random
 import re
 import sys
+import subprocess
 import tempfile
 import unittest
 
@@ -323,7 +324,7 @@ class BedRestart(unittest.TestCase):
     the restart (T/2 = 0.0305 s). Restarted from the written time, at T the
     states of the uninterrupted run (1e-10: the restart reads positions,
     velocities, spins at 17 digits and the carried resting impulses, see
-    README), serially and on 2 ranks from the processor directories. Without
+    doc/reference.md), serially and on 2 ranks from the processor directories. Without
     the carried impulses (the file removed) the restart differs (> 1e-10):
     the test sees them."""
     coeffs = {"e": 0.5, "mu": 0.3, "walls": {"walls": {"e": 0.5, "mu": 0.3}}}
@@ -430,6 +431,52 @@ class BedRestart(unittest.TestCase):
         worst = worstDifference(ref, restarted)
         self.assertLess(worst, 1e-10)
         print("RESULT bedRestart_leaving carried=%s max_difference=%g" % (m.group(1), worst))
+
+    def test_reconstructedTime(self):
+        """The piles run on 2 ranks, written at step 305 and reconstructed
+        (reconstructPar keeps processor0's resting contacts only), then
+        applications/scripts/reconstructRestingContacts.py gathers every
+        processor's into the reconstructed time, and the case restarts
+        serially: the uninterrupted 2-rank run's states (5e-8: the round-off
+        of the other mesh's positions, amplified by the settling piles over
+        305 steps, as in test_serialTimeOnRanks; measured 8.3e-9), every
+        contact read (35). With processor0's contacts alone, 16 are read
+        and the states differ by 1.8e-6: the test sees the gathering."""
+        parcels, size = pilesScene()
+        kw = dict(size=size, cells=(12, 4, 4), deltaT=self.dt, writeInterval=305,
+                  coeffs=self.coeffs, g=(0, 0, -9.81), forces=["gravity"])
+        whole = BoxCase(os.path.join(WORK, "BedRestart_reconstructed_whole"), endTime=self.t2, **kw)
+        ref = last(whole.run(parcels, nProcs=2))
+        tool = os.path.join(HERE, "..", "..", "applications", "scripts",
+                            "reconstructRestingContacts.py")
+        results = {}
+        for gathered in (True, False):
+            parts = BoxCase(os.path.join(WORK, "BedRestart_reconstructed_%s" % gathered),
+                            endTime=self.t1, **kw)
+            parts.run(parcels, nProcs=2)
+            written = sum(len(re.findall(r"\(\d+ \d+ -?\d+ -?\d+ -?\d+ \d+\)", open(f).read()))
+                          for f in self.carriedFiles(parts, 2))
+            # what reconstructPar left: processor0's contacts
+            [kept] = self.carriedFiles(parts, 1)
+            processor0 = open(kept).read()
+            run = subprocess.run([sys.executable, tool, "-case", parts.path, "-latestTime"],
+                                 capture_output=True, text=True)
+            self.assertEqual(run.returncode, 0, run.stderr)
+            if not gathered:
+                with open(kept, "w") as f:      # the collision records only
+                    f.write(processor0)
+            restarted = last(parts.restart(self.t2))
+            m = re.search(r"trajectory restart: (\d+) resting contacts carried", parts.log)
+            read = int(m.group(1)) if m else 0
+            results[gathered] = (read, worstDifference(ref, restarted), written)
+        print("RESULT bedRestart_reconstructed written=%d read=%d difference=%g; "
+              "processor0 only: read=%d difference=%g" % (
+                  results[True][2], results[True][0], results[True][1],
+                  results[False][0], results[False][1]))
+        self.assertEqual(results[True][0], results[True][2])
+        self.assertLess(results[True][1], 5e-8)
+        self.assertLess(results[False][0], results[True][0])
+        self.assertGreater(results[False][1], 10 * results[True][1])
 
     def test_serialTimeOnRanks(self):
         """The piles written by a serial run at step 49 (the pyramids still

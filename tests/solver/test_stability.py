@@ -2,7 +2,7 @@
 
 Each test asserts numbers; the figures it measures are printed on one line
 starting with 'RESULT' so that tests/solver/stabilityTable.py can collect
-them into the README table.
+them into the table of doc/stability/stability.md.
 """
 
 import math

@@ -1,4 +1,4 @@
-"""What the model supports in the case around it (README, "Using the model
+"""What the model supports in the case around it (README, "Using it
 in your case"): a dynamic solver on a static mesh runs as the static solver
 does (a moving mesh is refused: test_badInput.BadInput.test_movingMesh),
 and two clouds on one mesh each collide among their own parcels only, with

@@ -107,7 +107,7 @@ TEST(Erosion, FinniePublishedForm)
 // Finnie's flow stress p: he estimated it from silicon carbide grit on
 // steel at 350 000 to 400 000 psi (Finnie 1960, as summarised by ENSEEIHT's
 // course notes on Finnie's model), 2.41 to 2.76 GPa; the default 2.7e9 Pa
-// (the README's finnieCoeffs) lies in that range.
+// (the finnieCoeffs default of doc/reference.md) lies in that range.
 TEST(Erosion, FinnieDefaultFlowStressInFinniesRange)
 {
     const double psi = 6894.757;    // Pa per psi

@@ -207,7 +207,7 @@ bool Foam::trajectoryRestart::writeData(Ostream& os) const
     const int precision = os.precision(17);
     os  << "// Impulses of the resting contacts carried into the next step"
         << nl << "// (the trajectory collision model's warm start), see"
-        << " README: restart" << nl;
+        << " doc/reference.md, Restart files" << nl;
     os.writeEntry("contacts", centres.size());
     os.writeEntry("bodies", bodies);
     os.writeEntry("impulses", impulses);
