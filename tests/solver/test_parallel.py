@@ -432,6 +432,36 @@ class BedRestart(unittest.TestCase):
         self.assertLess(worst, 1e-10)
         print("RESULT bedRestart_leaving carried=%s max_difference=%g" % (m.group(1), worst))
 
+    def test_binaryWrite(self):
+        """The pile written with writeFormat binary (as the stock DPMFoam
+        tutorials write) and restarted: the resting contacts' file is
+        written in ASCII whatever the case's format (a dictionary's lists in
+        binary cannot be read back), every contact is read and the restart
+        gives the uninterrupted run's states (1e-10)."""
+        parcels, L = bedScene("pile")
+        kw = dict(size=(L, L, L), cells=(4, 4, 4), deltaT=self.dt, writeInterval=305,
+                  coeffs=self.coeffs, g=(0, 0, -9.81), forces=["gravity"])
+        whole = BoxCase(os.path.join(WORK, "BedRestart_binary_whole"), endTime=self.t2, **kw)
+        ref = last(whole.run(parcels))
+        parts = BoxCase(os.path.join(WORK, "BedRestart_binary_parts"), endTime=self.t1, **kw)
+        parts.write(parcels)
+        control = os.path.join(parts.path, "system", "controlDict")
+        text = open(control).read()
+        self.assertIn("writeFormat     ascii;", text)
+        open(control, "w").write(text.replace("writeFormat     ascii;", "writeFormat     binary;"))
+        parts.prepare()
+        parts.solve()
+        [carried] = self.carriedFiles(parts, 1)
+        with open(carried, errors="replace") as f:
+            self.assertIn("format      ascii;", f.read())
+        restarted = last(parts.restart(self.t2))
+        m = re.search(r"trajectory restart: (\d+) resting contacts carried", parts.log)
+        self.assertIsNotNone(m, "no carried contacts read at the restart")
+        self.assertGreaterEqual(int(m.group(1)), 29)
+        worst = worstDifference(ref, restarted)
+        self.assertLess(worst, 1e-10)
+        print("RESULT bedRestart_binary carried=%s max_difference=%g" % (m.group(1), worst))
+
     def test_reconstructedTime(self):
         """The piles run on 2 ranks, written at step 305 and reconstructed
         (reconstructPar keeps processor0's resting contacts only), then

@@ -216,5 +216,32 @@ bool Foam::trajectoryRestart::writeData(Ostream& os) const
     return os.good();
 }
 
+#if OPENFOAM >= 2006
+bool Foam::trajectoryRestart::writeObject
+(
+    IOstreamOption streamOpt,
+    const bool writeOnProc
+) const
+{
+    streamOpt.format(IOstream::ASCII);
+    streamOpt.compression(IOstream::UNCOMPRESSED);
+    return regIOobject::writeObject(streamOpt, writeOnProc);
+}
+#else
+bool Foam::trajectoryRestart::writeObject
+(
+    IOstream::streamFormat,
+    IOstream::versionNumber ver,
+    IOstream::compressionType,
+    const bool valid
+) const
+{
+    return regIOobject::writeObject
+    (
+        IOstream::ASCII, ver, IOstream::UNCOMPRESSED, valid
+    );
+}
+#endif
+
 
 // ************************************************************************* //

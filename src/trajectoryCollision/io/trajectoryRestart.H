@@ -171,6 +171,24 @@ public:
         //- Write this processor's parcels' carried contacts (before the
         //  first step, which loads them: those read, as they were)
         virtual bool writeData(Ostream& os) const;
+
+        //- Always in ASCII, uncompressed: a dictionary's lists written in
+        //  binary (writeFormat binary) cannot be read back as a dictionary
+        #if OPENFOAM >= 2006
+        virtual bool writeObject
+        (
+            IOstreamOption streamOpt,
+            const bool writeOnProc
+        ) const;
+        #else
+        virtual bool writeObject
+        (
+            IOstream::streamFormat fmt,
+            IOstream::versionNumber ver,
+            IOstream::compressionType cmp,
+            const bool valid
+        ) const;
+        #endif
 };
 
 
