@@ -71,11 +71,12 @@ class Parcel:
 
 
 def pair_collision_coeffs(interaction_distance, alpha, mu, youngs_modulus=1e8, poissons_ratio=0.35,
-                          resolution_steps=12):
+                          resolution_steps=12, wall_alpha=None, wall_mu=None):
     """pairCollisionCoeffs of the stock soft DEM as the project's comparisons
     run it: pairSpringSliderDashpot (Hertz, b 1.5; alpha the damping, e.g.
     0.075 for e ~0.9, 0.12 for e ~0.94) and wallLocalSpringSliderDashpot
-    with the walls' youngsModulus and poissonsRatio."""
+    with the walls' youngsModulus and poissonsRatio, and their own alpha and
+    mu where given (else the pairs')."""
     return {
         "maxInteractionDistance": interaction_distance,
         "writeReferredParticleCloud": "no",
@@ -87,7 +88,8 @@ def pair_collision_coeffs(interaction_distance, alpha, mu, youngs_modulus=1e8, p
         "wallLocalSpringSliderDashpotCoeffs": {
             "useEquivalentSize": "no", "collisionResolutionSteps": resolution_steps,
             "walls": {"youngsModulus": youngs_modulus, "poissonsRatio": poissons_ratio,
-                      "alpha": alpha, "b": 1.5, "mu": mu, "cohesionEnergyDensity": 0}},
+                      "alpha": alpha if wall_alpha is None else wall_alpha, "b": 1.5,
+                      "mu": mu if wall_mu is None else wall_mu, "cohesionEnergyDensity": 0}},
     }
 
 

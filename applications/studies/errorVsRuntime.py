@@ -86,7 +86,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "applications", "scripts"))
-from trajectoryCase import BoxCase, Parcel  # noqa: E402
+from trajectoryCase import BoxCase, Parcel, pair_collision_coeffs  # noqa: E402
 from collisionsDat import read_collisions  # noqa: E402
 import liggghtsCase  # noqa: E402
 
@@ -126,19 +126,8 @@ class StudyCase(BoxCase):
 def pair_coeffs(E, crs, alpha, wallAlpha, mu=0.0, wallMu=0.0):
     """pairCollisionCoeffs as the stock hopper tutorial's, walls with the
     particles' stiffness."""
-    return {
-        "maxInteractionDistance": 1.2 * D,
-        "writeReferredParticleCloud": "no",
-        "pairModel": "pairSpringSliderDashpot",
-        "pairSpringSliderDashpotCoeffs": {
-            "useEquivalentSize": "no", "alpha": alpha, "b": 1.5, "mu": mu,
-            "cohesionEnergyDensity": 0, "collisionResolutionSteps": crs},
-        "wallModel": "wallLocalSpringSliderDashpot",
-        "wallLocalSpringSliderDashpotCoeffs": {
-            "useEquivalentSize": "no", "collisionResolutionSteps": crs,
-            "walls": {"youngsModulus": E, "poissonsRatio": POISSON, "alpha": wallAlpha,
-                      "b": 1.5, "mu": wallMu, "cohesionEnergyDensity": 0}},
-    }
+    return pair_collision_coeffs(1.2 * D, alpha, mu, youngs_modulus=E, poissons_ratio=POISSON,
+                                 resolution_steps=crs, wall_alpha=wallAlpha, wall_mu=wallMu)
 
 
 def execution_time(log):
