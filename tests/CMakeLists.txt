@@ -123,7 +123,7 @@ foreach(class ParallelSerial Cyclic Restart BedRestart LargeIdentities CloudOrde
     set_tests_properties(solver.${class} PROPERTIES LABELS "solver;parallel")
 endforeach()
 # A pile landing between hard walls, serially and on 2 ranks
-foreach(class PileOnRanks)
+foreach(class PileOnRanks BedOnRanks)
     tc_solver_test(test_denseLanding ${class})
     set_tests_properties(solver.${class} PROPERTIES LABELS "solver;parallel")
 endforeach()

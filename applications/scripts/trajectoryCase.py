@@ -418,7 +418,8 @@ cloudFunctions {{}}
 
     # -- parallel ----------------------------------------------------------
     def decompose(self, nProcs, method="simple", latestTime=False):
-        """decomposePar into nProcs slabs along x (simple), blocks
+        """decomposePar into nProcs slabs along x (simple), columns standing
+        on the floor (columns: 2 x nProcs/2 in x and y), blocks
         (hierarchical: nProcs split over y and z), every cell to a rank at
         random (random: the manual method with a random cell list, every
         parcel near a processor boundary), or scotch (when OpenFOAM has it;
@@ -427,6 +428,10 @@ cloudFunctions {{}}
         coeffs = ""
         if method == "simple":
             coeffs = "coeffs { n (%d 1 1); }" % nProcs
+        elif method == "columns":
+            nx = 2 if nProcs % 2 == 0 else 1
+            coeffs = "coeffs { n (%d %d 1); }" % (nx, nProcs // nx)
+            method = "simple"
         elif method == "hierarchical":
             ny = 2 if nProcs % 2 == 0 else 1
             coeffs = "coeffs { n (1 %d %d); order xyz; }" % (ny, nProcs // ny)

@@ -39,6 +39,7 @@
 #pragma once
 
 #include "arrayRoom.hpp"
+#include "restingCoupling.hpp"
 #include "restingSweeps.hpp"
 
 #include <algorithm>
@@ -76,25 +77,6 @@ struct GuardWork
     std::vector<SweepImpulse> previous, direction;  //!< the sweeps'
 };
 
-//- The frame of the walls, in which the energy guard compares the kinetic
-//  energy (pair contacts conserve momentum: their energy change is the
-//  same in any frame); guarded false when walls move apart (they may do
-//  work, and then there is no guard)
-inline Vector wallFrame(const std::vector<RestingContact>& contacts, bool& guarded)
-{
-    Vector frame = Vector::Zero();
-    guarded = true;
-    bool firstWall = true;
-    for (const RestingContact& c : contacts)
-    {
-        if (!c.wall()) continue;
-        if (firstWall) frame = c.wallVelocity;
-        guarded = guarded && c.wallVelocity == frame;
-        firstWall = false;
-    }
-    return frame;
-}
-
 //- Apply the impulses the contacts bring (the warm start); true if any
 template<class SphereOf>
 bool applyWarmStart(const std::vector<RestingContact>& contacts, SphereOf& sphereOf)
@@ -117,7 +99,11 @@ bool applyWarmStart(const std::vector<RestingContact>& contacts, SphereOf& spher
 }
 
 //- The kinetic energy of the contacts' bodies, seen from a moving frame,
-//  and their velocities at the start, to start the solution again from
+//  and their velocities at the start, to start the solution again from.
+//  Shared with other resolvers: the bodies are those of all contacts of the
+//  networks held here (of the contacts solved here, and of the others'),
+//  their energy that of the bodies counted here (each body by one
+//  resolver).
 template<class SphereOf>
 struct EnergyGuard
 {
@@ -125,6 +111,7 @@ struct EnergyGuard
     SphereOf& sphereOf;
     std::vector<int>& bodies;
     std::vector<Sphere>& saved;
+    const std::vector<char>* counted = nullptr;
 
     EnergyGuard(std::vector<RestingContact>& c, SphereOf& s, GuardWork& work)
     :
@@ -133,11 +120,27 @@ struct EnergyGuard
         bodiesOf(c, bodies);
     }
 
+    EnergyGuard
+    (
+        std::vector<RestingContact>& c,
+        const std::vector<RestingContact>& all,
+        const std::vector<char>& countedHere,
+        SphereOf& s,
+        GuardWork& work
+    )
+    :
+        contacts(c), sphereOf(s), bodies(work.bodies), saved(work.saved),
+        counted(&countedHere)
+    {
+        bodiesOf(all, bodies);
+    }
+
     double energyIn(const Vector& frame) const
     {
         double E = 0;
         for (int i : bodies)
         {
+            if (counted && !(*counted)[i]) continue;
             Sphere s = sphereOf(i);
             s.velocity -= frame;
             E += kineticEnergy(s);
@@ -171,7 +174,9 @@ struct EnergyGuard
 //  energy in the walls' frame rose) from zero impulses, then by plain
 //  Gauss-Seidel, and at last none (the contacts left to the collisions).
 //  The contacts' constants are set and the guard's velocities saved.
-template<class SphereOf>
+//  coupling: Alone, or Shared (restingCoupling.hpp: every decision taken
+//  on figures combined over the resolvers, alike on all).
+template<class SphereOf, class Coupling>
 void guardedSweeps
 (
     std::vector<RestingContact>& contacts,
@@ -180,38 +185,48 @@ void guardedSweeps
     double tolerance,
     int maxSweeps,
     GuardWork& memory,
-    RestingSolution& solution
+    RestingSolution& solution,
+    Coupling& coupling
 )
 {
     bool guarded;
-    const Vector frame = wallFrame(contacts, guarded);
-    const double beforeInFrame = guard.energyIn(frame);
+    const Vector frame = coupling.wallFrame(contacts, guarded);
+    const double beforeInFrame = coupling.total(guard.energyIn(frame));
     // more than round-off above the start (an overlap cleared at the
     // approach speed ends with the energy it began with)
-    auto rose = [&]() { return guard.energyIn(frame) > beforeInFrame*(1 + 1e-12); };
+    auto rose = [&]()
+    {
+        return coupling.total(guard.energyIn(frame)) > beforeInFrame*(1 + 1e-12);
+    };
     auto sweeps = [&](bool accelerate)
     {
         sweep
         (
             contacts, sphereOf, tolerance, maxSweeps, solution,
-            memory.previous, memory.direction, accelerate
+            memory.previous, memory.direction, accelerate, coupling
         );
     };
+    auto startAgain = [&]()
+    {
+        guard.startAgain();
+        coupling.rebase();
+    };
 
-    const bool warm = applyWarmStart(contacts, sphereOf);
+    const bool warm = coupling.largest(applyWarmStart(contacts, sphereOf)) > 0;
+    coupling.settle();
     sweeps(true);
 
     if (guarded && warm && rose())
     {
         // A bad guess: start again from the step's own velocities
-        guard.startAgain();
+        startAgain();
         sweeps(true);
     }
     if (guarded && rose())
     {
         // The conjugate steps added energy (they carry no guarantee):
         // plain Gauss-Seidel, each update of which is a projection
-        guard.startAgain();
+        startAgain();
         sweeps(false);
         solution.plain = true;
     }
@@ -220,7 +235,7 @@ void guardedSweeps
         // Still more (the Coulomb disc moves with the normal impulse, so
         // even plain sweeps are not monotone in energy): no solution; the
         // step's binary collisions take these contacts
-        guard.startAgain();
+        startAgain();
         solution.unsolved = true;
     }
 }
@@ -269,9 +284,62 @@ RestingSolution solveRestingContacts
     }
     guard.save();           // the step's own velocities, to start again from
     Spheres& spheres = sphereOf;
-    detail::guardedSweeps(contacts, spheres, guard, tolerance, maxSweeps, memory, solution);
+    Alone alone;
+    detail::guardedSweeps
+    (
+        contacts, spheres, guard, tolerance, maxSweeps, memory, solution, alone
+    );
 
     for (const RestingContact& c : contacts)
+    {
+        solution.pressed += c.normalImpulse > 0;
+    }
+    solution.energyDissipated = before - guard.energyIn(Vector::Zero());
+    return solution;
+}
+
+//- Solve resting contacts shared with other resolvers (restingCoupling.hpp):
+//  owned, the contacts of the shared networks this resolver updates (those
+//  of its own bodies), all: every contact of those networks held here,
+//  counted: the bodies counted here. Called by every resolver alike (its
+//  owned may be empty); every decision is taken on figures combined over
+//  them, as solveRestingContacts takes it for one network. The solution's
+//  figures are this resolver's (contacts, pressed: of owned; the energy
+//  dissipated: of its counted bodies); sweeps and verdicts are common.
+template<class SphereOf>
+RestingSolution solveSharedContacts
+(
+    std::vector<RestingContact>& owned,
+    const std::vector<RestingContact>& all,
+    const std::vector<char>& counted,
+    SphereOf&& sphereOf,
+    Shared& coupling,
+    bool rotation,
+    double tolerance,
+    int maxSweeps,
+    detail::GuardWork& memory
+)
+{
+    RestingSolution solution;
+    solution.contacts = owned.size();
+    typedef std::remove_reference_t<SphereOf> Spheres;
+    detail::EnergyGuard<Spheres> guard(owned, all, counted, sphereOf, memory);
+    const double before = guard.energyIn(Vector::Zero());
+    for (RestingContact& c : owned)
+    {
+        detail::prepare
+        (
+            c, sphereOf(c.body), c.wall() ? nullptr : &sphereOf(c.partner), rotation
+        );
+    }
+    guard.save();
+    coupling.rebase();
+    Spheres& spheres = sphereOf;
+    detail::guardedSweeps
+    (
+        owned, spheres, guard, tolerance, maxSweeps, memory, solution, coupling
+    );
+    for (const RestingContact& c : owned)
     {
         solution.pressed += c.normalImpulse > 0;
     }

@@ -10,6 +10,7 @@
 
 #include "arrayRoom.hpp"
 #include "restingContacts.hpp"
+#include "restingCoupling.hpp"
 #include "restingNetworks.hpp"
 #include "restingWalls.hpp"
 #include "stepScene.hpp"
@@ -29,6 +30,10 @@ class RestingStep
     std::vector<RestingContact> found_;   //!< (work array of solve)
     WarmStartCache cache_;
     RestingWalls walls_;
+    RestingExchange* exchange_ = nullptr;   //!< shared networks: with whom
+    std::vector<RestingContact> shared_;    //!< their contacts held here
+    std::vector<RestingContact> owned_;     //!< of which this one updates
+    std::vector<int> ownedAt_;              //!< where owned_ are in contacts_
 
     //- The resting contacts of body i at the start of the step: partners
     //  of higher rank, and walls, within the distance a resting approach
@@ -162,6 +167,11 @@ public:
     WarmStartCache& carried() { return cache_; }
     const WarmStartCache& carried() const { return cache_; }
 
+    //- The resolvers that hold parts of this one's resting networks (the
+    //  counted bodies are this one's own, StepScene::counted; null: none,
+    //  every network is held whole, or solved on the copies held)
+    void shareWith(RestingExchange* exchange) { exchange_ = exchange; }
+
     //- No resting contacts in this step (and none carried when off)
     void reset(bool on)
     {
@@ -278,7 +288,21 @@ public:
         cache_.warmStart(contacts_, scene_.states, scene_.faces);
         inNetworks(n);
         solveNetworks(stats);
-        cache_.carry(contacts_, scene_.states, scene_.faces);
+        if (exchange_)
+        {
+            // a contact is carried by the resolver of its body (the smaller
+            // identity), which alone updates it
+            found_.clear();
+            for (const RestingContact& c : contacts_)
+            {
+                if (scene_.counts(c.body)) found_.push_back(c);
+            }
+            cache_.carry(found_, scene_.states, scene_.faces);
+        }
+        else
+        {
+            cache_.carry(contacts_, scene_.states, scene_.faces);
+        }
         return endVelocities();
     }
 
@@ -317,7 +341,10 @@ private:
 
     //- Each network solved on its own; the statistics of the counted ones
     //  (a halo's resolver: the networks with an own body; those with
-    //  copies too are not known whole here)
+    //  copies too are not known whole here). Shared with other resolvers
+    //  (shareWith): the networks with an own body and a copy are solved
+    //  together with theirs (solveShared), those of copies only by their
+    //  owners.
     void solveNetworks(StepStatistics& stats)
     {
         stats.restingContacts = 0;
@@ -325,9 +352,17 @@ private:
         stats.restingRedone = 0;
         stats.restingUnsolved = 0;
         stats.restingAcross = 0;
+        shared_.clear();
+        owned_.clear();
+        ownedAt_.clear();
         for (int k = 0; k < networks_.size(); ++k)
         {
             const std::pair<bool, bool> held = countedIn(k);
+            if (exchange_ && held.second)
+            {
+                if (held.first) holdShared(k, stats);
+                continue;
+            }
             found_.assign(contacts_.begin() + networks_.first(k), contacts_.begin() + networks_.last(k));
             const RestingSolution solution = solveRestingContacts
             (
@@ -341,12 +376,69 @@ private:
             std::copy(found_.begin(), found_.end(), contacts_.begin() + networks_.first(k));
             if (!held.first) continue;
             stats.restingAcross += held.second;
-            stats.restingContacts += solution.contacts;
-            stats.restingSweeps = std::max(stats.restingSweeps, solution.iterations);
-            stats.restingRedone += solution.plain;
-            stats.restingUnsolved += solution.unsolved;
-            stats.energyDissipated += solution.energyDissipated;
+            add(solution, stats);
         }
+        if (exchange_)
+        {
+            solveShared(stats);
+        }
+    }
+
+    //- The solution's figures added to the step's
+    static void add(const RestingSolution& solution, StepStatistics& stats)
+    {
+        stats.restingContacts += solution.contacts;
+        stats.restingSweeps = std::max(stats.restingSweeps, solution.iterations);
+        stats.restingRedone += solution.plain;
+        stats.restingUnsolved += solution.unsolved;
+        stats.energyDissipated += solution.energyDissipated;
+    }
+
+    //- Network k, shared with other resolvers: its contacts held here, and
+    //  those this one updates (of its own bodies)
+    void holdShared(int k, StepStatistics& stats)
+    {
+        ++stats.restingAcross;
+        for (int m = networks_.first(k); m < networks_.last(k); ++m)
+        {
+            shared_.push_back(contacts_[m]);
+            if (scene_.counts(contacts_[m].body))
+            {
+                owned_.push_back(contacts_[m]);
+                ownedAt_.push_back(m);
+            }
+        }
+    }
+
+    //- The networks shared with other resolvers, solved with them (every
+    //  resolver calls this alike, with or without any); every copy ends
+    //  with its owner's velocity
+    void solveShared(StepStatistics& stats)
+    {
+        Shared coupling{*exchange_, scene_.states};
+        if (coupling.largest(shared_.empty() ? 0.0 : 1.0) == 0)
+        {
+            coupling.rebase();
+            coupling.settle();      // the copies as their owners left them
+            return;
+        }
+        const RestingSolution solution = solveSharedContacts
+        (
+            owned_,
+            shared_,
+            *scene_.counted,
+            [this](int i) -> Sphere& { return scene_.states[i].sphere; },
+            coupling,
+            scene_.settings->rotation,
+            scene_.restingFloor,
+            scene_.settings->restingSweeps,
+            guardWork_
+        );
+        for (std::size_t k = 0; k < owned_.size(); ++k)
+        {
+            contacts_[ownedAt_[k]] = owned_[k];
+        }
+        add(solution, stats);
     }
 
     //- The bodies' velocities after the solution: a body whose velocity it

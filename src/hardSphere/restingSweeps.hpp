@@ -253,7 +253,10 @@ void conjugateStep
 //  the impulses returned are projected (Jn >= 0, |Jt| <= f Jn). With
 //  accelerate false: plain projected Gauss-Seidel (each update a
 //  projection; with friction not monotone in energy either, see above).
-template<class SphereOf>
+//  coupling (restingCoupling.hpp): Alone, or Shared with other resolvers
+//  (each sweep's and each conjugate step's changes settled among them, the
+//  figures combined over them).
+template<class SphereOf, class Coupling>
 void sweep
 (
     std::vector<RestingContact>& contacts,
@@ -263,7 +266,8 @@ void sweep
     RestingSolution& solution,
     std::vector<SweepImpulse>& previous,
     std::vector<SweepImpulse>& direction,
-    bool accelerate = true
+    bool accelerate,
+    Coupling& coupling
 )
 {
     const int n = contacts.size();
@@ -273,7 +277,9 @@ void sweep
     double lastChange = 0;
     for (int pass = 0; pass < maxSweeps; ++pass)
     {
-        const double largest = gaussSeidelSweep(contacts, sphereOf, previous);
+        const double mine = gaussSeidelSweep(contacts, sphereOf, previous);
+        coupling.settle();
+        const double largest = coupling.largest(mine);
         solution.iterations = pass + 1;
         solution.residual = largest;
         if (largest <= tolerance || pass + 1 == maxSweeps)
@@ -286,7 +292,7 @@ void sweep
         }
 
         // The change of this sweep, and the conjugate step
-        const double change = sweepChange(contacts, previous);
+        const double change = coupling.total(sweepChange(contacts, previous));
         const double beta = lastChange > 0 ? change/lastChange : 0.0;
         lastChange = change;
         if (!(beta < 1))
@@ -295,6 +301,7 @@ void sweep
             continue;
         }
         conjugateStep(contacts, sphereOf, previous, direction, beta);
+        coupling.settle();
     }
 }
 

@@ -265,6 +265,12 @@ public:
         scene_.history = history;
     }
 
+    //- The other resolvers that hold parts of this one's resting networks
+    //  (restingCoupling.hpp; with observe's counted bodies as this one's
+    //  own): the networks across them are solved with them, sweep by sweep,
+    //  instead of on the copies held here. null: none. Stays until changed.
+    void shareResting(RestingExchange* exchange) { resting_.shareWith(exchange); }
+
     //- Resolve the collisions of one step of length dt (the start of the
     //  step shared with other resolvers when share is given, see Share).
     StepStatistics resolve

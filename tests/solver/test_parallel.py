@@ -776,7 +776,9 @@ class Decompositions(unittest.TestCase):
         (steps with resting contacts, no copy in a network of own parcels),
         exactly as the replicated step resolves them on the same
         decomposition: the states of 'parallel replicated' on 2, 3 and 4
-        slabs and at random on 2 ranks, sortInterval 0 and 1 (1e-13). The
+        slabs, sortInterval 0 and 1 (1e-13). At random on 2 ranks the
+        pyramids span the ranks, whose sweeps solve them together: the
+        replicated states within the sweeps' tolerance. The
         rolling sphere's network changes rank (its carried contact goes
         along with a replicated step). Against the serial run 1e-10 only
         over the first 40 steps: a decomposed mesh gives the parcels'
@@ -791,6 +793,7 @@ class Decompositions(unittest.TestCase):
         coeffs = dict(BedRestart.coeffs)
         serial = BoxCase(os.path.join(WORK, "Decomp_piles_1"), coeffs=coeffs, **kw).run(parcels)
         worstSerial, worstReplicated, haloResting, halo, replicated = 0.0, 0.0, 0, 0, 0
+        worstShared = 0.0
         for n, method, interval in ((2, "simple", 0), (3, "simple", 0), (4, "simple", 0),
                                     (2, "simple", 1), (2, "random", 0)):
             runs = {}
@@ -807,9 +810,18 @@ class Decompositions(unittest.TestCase):
                             replicated += 1
             self.assertEqual(sorted(runs["halo"]), sorted(serial))
             for t in serial:
+                # at random the pyramids span the ranks: their networks are
+                # solved by the ranks together, within the sweeps' tolerance
+                # (1e-3 of the resting speed a correction, ten corrections;
+                # positions that over the time run, in R)
+                shared = 1e-2 * 9.81 * kw["deltaT"] * max(1.0, t / R)
                 d = worstDifference(runs["halo"][t], runs["replicated"][t])
-                self.assertLess(d, 1e-13, "halo against replicated, %d ranks, %s, sortInterval %d, t = %g"
+                self.assertLess(d, shared if method == "random" else 1e-13,
+                                "halo against replicated, %d ranks, %s, sortInterval %d, t = %g"
                                 % (n, method, interval, t))
+                if method == "random":
+                    worstShared = max(worstShared, d)
+                    continue
                 worstReplicated = max(worstReplicated, d)
                 if t > 0.004 + 1e-12:
                     continue
@@ -824,8 +836,8 @@ class Decompositions(unittest.TestCase):
         self.assertEqual(replicated, 0)
         self.assertGreater(haloResting, 0.9 * halo)
         print("RESULT restingNetworks against_serial=%g halo_against_replicated=%g halo_steps=%d"
-              " with_resting_contacts=%d replicated_steps=%d"
-              % (worstSerial, worstReplicated, halo, haloResting, replicated))
+              " with_resting_contacts=%d replicated_steps=%d shared_at_random=%g"
+              % (worstSerial, worstReplicated, halo, haloResting, replicated, worstShared))
 
     def test_gasUnderGravity(self):
         parcels, L = Restart().scene()

@@ -67,7 +67,7 @@ namespace
             << " cpu), least and most over the processors [s]" << nl
             << "# restingAcross: resting networks (parcels joined by resting"
             << " contacts) of a processor's parcels with copies of others', summed:"
-            << " the step then goes replicated" << nl;
+            << " solved by those processors together" << nl;
     }
 }
 

@@ -11,6 +11,7 @@ Description
 
 #include "trajectoryStep.H"
 #include "haloExchange.H"
+#include "restingExchange.H"
 #include "foamEigen.H"
 #include "arrayRoom.hpp"
 #include "Pstream.H"
@@ -44,8 +45,7 @@ inline hardSphere::Box wallNeed
 
 //- The halo check's verdict over the processors, and the step's figures,
 //  with its counts, in one reduction (faults, tainted: this processor's;
-//  held: its wall faces; across: the resting networks across processors):
-//  true when no processor found a fault and no network is across
+//  held: its wall faces): true when no processor found a fault
 inline bool haloVerdict
 (
     const label faults,
@@ -54,8 +54,7 @@ inline bool haloVerdict
     const label held,
     const label nMine,
     hardSphere::StepStatistics& stats,
-    parallelFigures& figures,
-    label& across
+    parallelFigures& figures
 )
 {
     labelList verdict
@@ -64,7 +63,6 @@ inline bool haloVerdict
     });
     const combined sum = combined::sum, max = combined::max, min = combined::min;
     sumOverProcessors(stats, verdict, {sum, sum, max, max, sum, max, min, max});
-    across = stats.restingAcross;
     figures.copies = verdict[1];
     figures.copiesMax = verdict[2];
     figures.bytesMax = verdict[3];
@@ -72,8 +70,8 @@ inline bool haloVerdict
     figures.facesMax = verdict[5];
     figures.ownMin = verdict[6];
     figures.ownMax = verdict[7];
-    figures.restingAcross = across;
-    return verdict[0] == 0 && across == 0;
+    figures.restingAcross = stats.restingAcross;
+    return verdict[0] == 0;
 }
 
 } // End namespace trajectoryCollisionDetail
@@ -232,10 +230,14 @@ bool Foam::trajectoryStep<CloudType>::resolveHalo
 
     // The resting impulses carried into the step, put back if the check
     // rejects it (the resolver's transaction)
+    // (resting networks across processors solved with them, restingExchange)
     resolver_.attempt();
     resolver_.observe(&h.own, &haloWork_.log);
+    restingExchange shared(h);
+    resolver_.shareResting(&shared);
     const ownWallNeed own{h.ownWallNeed, nMine};
     stats = resolveCovered(dt, false, nullptr, &own);
+    resolver_.shareResting(nullptr);
     resolver_.observe(nullptr, nullptr);
 
     label tainted = 0;
@@ -243,19 +245,14 @@ bool Foam::trajectoryStep<CloudType>::resolveHalo
         haloFaults(h, bodies_, resolver_.bodiesByIdentity(), haloWork_, dt, tainted);
 
     // Resting contacts are solved network by network: here, those whose
-    // parcels are all own (and whose carried impulses are here: every
-    // processor holds every one, or they came with their parcels,
-    // distributedWarmStart.H);
-    // networks across processors only by the replicated step.
+    // parcels are all own, with the other processors those across them
+    // (restingExchange.H); each from the impulses carried into the step,
+    // which are here when every processor holds every one, or they came
+    // with their parcels (distributedWarmStart.H)
     const bool impulsesElsewhere = !warmStarts_.complete();  // (all alike)
-    label across = 0;
     const bool holds =
-        haloVerdict(faults, tainted, h, wallFaces_.held(), nMine, stats, figures, across)
+        haloVerdict(faults, tainted, h, wallFaces_.held(), nMine, stats, figures)
      && !impulsesElsewhere;
-    if (across > 0)
-    {
-        haloPause_ = 10;        // a bed across processors stays so a while
-    }
 
     if (!holds)
     {
