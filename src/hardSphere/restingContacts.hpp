@@ -240,6 +240,39 @@ void guardedSweeps
     }
 }
 
+//- A guarded solution of contacts (its bodies' energy from before in
+//  solution.energyDissipated, the pressed contacts counted): the contacts'
+//  constants set, the start saved for the guard (and the coupling's base),
+//  the guarded sweeps
+template<class SphereOf, class Coupling>
+void solveGuarded
+(
+    std::vector<RestingContact>& contacts,
+    SphereOf& sphereOf,
+    EnergyGuard<SphereOf>& guard,
+    Coupling& coupling,
+    bool rotation,
+    double tolerance,
+    int maxSweeps,
+    GuardWork& memory,
+    RestingSolution& solution
+)
+{
+    const double before = guard.energyIn(Vector::Zero());
+    for (RestingContact& c : contacts)
+    {
+        prepare(c, sphereOf(c.body), c.wall() ? nullptr : &sphereOf(c.partner), rotation);
+    }
+    guard.save();           // the step's own velocities, to start again from
+    coupling.rebase();
+    guardedSweeps(contacts, sphereOf, guard, tolerance, maxSweeps, memory, solution, coupling);
+    for (const RestingContact& c : contacts)
+    {
+        solution.pressed += c.normalImpulse > 0;
+    }
+    solution.energyDissipated = before - guard.energyIn(Vector::Zero());
+}
+
 } // namespace detail
 
 //- Solve the resting contacts: sphereOf(i) gives body i's Sphere (velocity
@@ -273,28 +306,11 @@ RestingSolution solveRestingContacts
     detail::GuardWork& memory = work ? *work : own;
     typedef std::remove_reference_t<SphereOf> Spheres;
     detail::EnergyGuard<Spheres> guard(contacts, sphereOf, memory);
-    const double before = guard.energyIn(Vector::Zero());
-
-    for (RestingContact& c : contacts)
-    {
-        detail::prepare
-        (
-            c, sphereOf(c.body), c.wall() ? nullptr : &sphereOf(c.partner), rotation
-        );
-    }
-    guard.save();           // the step's own velocities, to start again from
-    Spheres& spheres = sphereOf;
     Alone alone;
-    detail::guardedSweeps
+    detail::solveGuarded
     (
-        contacts, spheres, guard, tolerance, maxSweeps, memory, solution, alone
+        contacts, sphereOf, guard, alone, rotation, tolerance, maxSweeps, memory, solution
     );
-
-    for (const RestingContact& c : contacts)
-    {
-        solution.pressed += c.normalImpulse > 0;
-    }
-    solution.energyDissipated = before - guard.energyIn(Vector::Zero());
     return solution;
 }
 
@@ -324,26 +340,10 @@ RestingSolution solveSharedContacts
     solution.contacts = owned.size();
     typedef std::remove_reference_t<SphereOf> Spheres;
     detail::EnergyGuard<Spheres> guard(owned, all, counted, sphereOf, memory);
-    const double before = guard.energyIn(Vector::Zero());
-    for (RestingContact& c : owned)
-    {
-        detail::prepare
-        (
-            c, sphereOf(c.body), c.wall() ? nullptr : &sphereOf(c.partner), rotation
-        );
-    }
-    guard.save();
-    coupling.rebase();
-    Spheres& spheres = sphereOf;
-    detail::guardedSweeps
+    detail::solveGuarded
     (
-        owned, spheres, guard, tolerance, maxSweeps, memory, solution, coupling
+        owned, sphereOf, guard, coupling, rotation, tolerance, maxSweeps, memory, solution
     );
-    for (const RestingContact& c : owned)
-    {
-        solution.pressed += c.normalImpulse > 0;
-    }
-    solution.energyDissipated = before - guard.energyIn(Vector::Zero());
     return solution;
 }
 
