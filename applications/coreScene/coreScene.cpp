@@ -10,7 +10,8 @@
 // as the plugin does, free flight under gravity is exact
 // (x + U dt + a dt^2/2). Settings are the
 // plugin's defaults: contactDuration 1e-7 s (TC rule), maxEventsPerParcel
-// 1000, restingSpeed 2 |a| dt, restingOverlap 5e-7, rotation on, ordered.
+// 1000, restingSpeed 2 |a| dt, networkImpacts on, restingOverlap 1e-3,
+// rotation on, ordered.
 //
 // Usage:
 //   coreScene -scene scene.dat -box Lx Ly Lz -e E -mu MU -dt DT

@@ -7,9 +7,8 @@
 #pragma once
 
 #include "collisionRules.hpp"
+#include "contactLaws.hpp"
 #include "eventQueue.hpp"
-#include "lubrication.hpp"
-#include "parcelRestitution.hpp"
 #include "stepScene.hpp"
 
 #include <vector>
@@ -92,60 +91,6 @@ class EventResolution
         stats_->maxEventsOfOneBody = std::max(stats_->maxEventsOfOneBody, s.events);
     }
 
-    //- The law of a pair collision of a and b approaching at approach:
-    //  the pairs' law, its restitution scaled for parcels
-    //  (scaleRestitution) and wet (lubrication)
-    ContactLaw pairLaw(const BodyState& a, const BodyState& b, double approach) const
-    {
-        ContactLaw law = scene_.settings->pairLaw;
-        if (scene_.settings->scaleRestitution)
-        {
-            law.restitution = pairRestitution
-            (
-                law.restitution,
-                a.wallRadius, a.sphere.radius, a.sphere.mass, a.particles,
-                b.wallRadius, b.sphere.radius, b.sphere.mass, b.particles
-            );
-        }
-        if (law.lubrication > 0)
-        {
-            // the impacts of their particles (of a parcel: of one of them)
-            const double ma = a.sphere.mass/a.particles, mb = b.sphere.mass/b.particles;
-            const double ra = a.wallRadius, rb = b.wallRadius;
-            law.restitution = wetRestitution
-            (
-                law.restitution, law.lubrication,
-                impactStokes
-                (
-                    ma*mb/(ma + mb), ra*rb/(ra + rb), approach,
-                    0.5*(a.viscosity + b.viscosity)
-                )
-            );
-        }
-        return law;
-    }
-
-    //- The law of a's impact on face at approach: the face's law, its
-    //  restitution wet (lubrication)
-    ContactLaw wallLaw(const BodyState& a, const WallFace& face, double approach) const
-    {
-        ContactLaw law = scene_.settings->wallLaws.at(face.law);
-        if (law.lubrication > 0)
-        {
-            // a particle's impact (of a parcel: one of its particles)
-            law.restitution = wetRestitution
-            (
-                law.restitution, law.lubrication,
-                impactStokes
-                (
-                    a.sphere.mass/a.particles, a.wallRadius, approach,
-                    a.viscosity
-                )
-            );
-        }
-        return law;
-    }
-
     //- After a pair collision: the pair settles (its bounce series ends
     //  within the step), or both bodies move free again
     void settlePair(BodyState& a, BodyState& b, bool settles)
@@ -202,7 +147,7 @@ class EventResolution
         }
         const Vector n = d/distance;
         const double approach = n.dot(a.sphere.velocity - b.sphere.velocity);
-        ContactLaw law = pairLaw(a, b, approach);
+        ContactLaw law = pairLaw(*scene_.settings, a, b, approach);
         const double A = n.dot(a.acceleration - b.acceleration);
         bool elastic, biased;
         const bool settles = applyRules
@@ -251,7 +196,7 @@ class EventResolution
         advance(a, e.time);
         const Vector impactVelocity = a.sphere.velocity - face.velocity;
         const double approach = e.normal.dot(impactVelocity);
-        ContactLaw law = wallLaw(a, face, approach);
+        ContactLaw law = wallLaw(*scene_.settings, a, face, approach);
         const double A = e.normal.dot(a.acceleration);
         bool elastic, biased;
         const bool settles = applyRules

@@ -17,6 +17,16 @@
 //   tangent: impulse |Jt| <= f Jn brings the slip Gct of the contact point
 //            to zero (sticking) or slides at the Coulomb limit.
 //
+// Impacts (StepSettings::networkImpacts): a touching pair approaching
+// faster than the resting speed is solved with them, with Moreau's impact
+// law: normal impulse Jn >= 0 making it separate at least e times as fast
+// as it approached (targetApproach = -e u), the same Coulomb disc. Alone,
+// that is the closure's collision (beta0 = 0); in a network of touching
+// spheres the knock is taken by the network at once, where binary
+// collisions would pass it on as chains (a Newton's cradle in every
+// direction, elastic by the TC rule). Their impulses are not carried to
+// the next step.
+//
 // Projected Gauss-Seidel on the accumulated impulses, accelerated by
 // conjugate steps (NNCG; the sweeps and the contacts' data:
 // restingSweeps.hpp). Neither is monotone in energy with friction.
@@ -269,6 +279,7 @@ void solveGuarded
     for (const RestingContact& c : contacts)
     {
         solution.pressed += c.normalImpulse > 0;
+        solution.impacts += c.impact;
     }
     solution.energyDissipated = before - guard.energyIn(Vector::Zero());
 }

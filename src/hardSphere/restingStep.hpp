@@ -1,7 +1,8 @@
 // hardSphere: resting contacts within the step resolver: which contacts
 // rest at the start of a step (touching, or closing within it, approaching
 // slower than the resting speed; a wall contact as restingWalls.hpp
-// decides), their
+// decides), which touching pairs are impacts solved with them (approaching
+// faster; StepSettings::networkImpacts), their
 // solution network by network (restingNetworks.hpp, restingContacts.hpp)
 // on the velocities v + a dt, started from the impulses carried from the
 // previous step (warmStart.hpp), and what it leaves: a body whose
@@ -9,6 +10,7 @@
 #pragma once
 
 #include "arrayRoom.hpp"
+#include "contactLaws.hpp"
 #include "restingContacts.hpp"
 #include "restingCoupling.hpp"
 #include "restingNetworks.hpp"
@@ -38,7 +40,8 @@ class RestingStep
     //- The resting contacts of body i at the start of the step: partners
     //  of higher rank, and walls, within the distance a resting approach
     //  closes in the step (or overlapping), approaching slower than
-    //  restingSpeed (or separating: the solution may press them too).
+    //  restingSpeed (or separating: the solution may press them too);
+    //  pairs approaching faster are impacts (networkImpacts).
     void find(int i)
     {
         const BodyState& a = scene_.states[i];
@@ -61,7 +64,8 @@ class RestingStep
                 b.position + scene_.shifts[k] - a.position,
                 a.sphere.radius + b.sphere.radius,
                 b.sphere.velocity,
-                c
+                c,
+                &b
             );
         });
 
@@ -88,7 +92,7 @@ class RestingStep
     //  partner's centre, or the nearest point of a wall face), touching
     //  when |d| = radii, the partner moving with v: resting if its gap is
     //  within reach and it approaches no faster than the resting speed
-    //  (faster: an impact, a collision). The most approach the solution
+    //  (faster: an impact, see impact(); a wall's: a collision). The most approach the solution
     //  allows then: a gap may close within the step (a speculative
     //  contact, as Box2D's), an overlap is cleared within the step by a
     //  separation never faster than the contact approached (no energy
@@ -99,7 +103,8 @@ class RestingStep
         const Vector& d,
         double radii,
         const Vector& v,
-        RestingContact c
+        RestingContact c,
+        const BodyState* partner = nullptr
     )
     {
         const BodyState& a = scene_.states[i];
@@ -111,7 +116,14 @@ class RestingStep
         c.body = i;
         c.normal = d/distance;
         const double approach = c.normal.dot(a.sphere.velocity - v);
-        if (approach > speed) return;
+        if (approach > speed)
+        {
+            if (partner && scene_.settings->networkImpacts)
+            {
+                impact(a, *partner, gap, approach, c);
+            }
+            return;
+        }
         c.targetApproach = gap > 0 ? gap/scene_.dt
           : approach > 0 ? -std::min(-gap/scene_.dt, approach) : 0.0;
         if (c.wall() && !RestingWalls::restsAlone(scene_, a, c, gap, v))
@@ -119,6 +131,35 @@ class RestingStep
             walls_.defer(c);
             return;
         }
+        contacts_.push_back(c);
+    }
+
+    //- Pair contact c of a and b, touching (gap) and approaching faster
+    //  than the resting speed: an impact, resolved together with the
+    //  resting contacts (Moreau's impact law: it separates at least e
+    //  times as fast as it approached, e shaped as a collision's by the
+    //  overlap it starts with). A network of touching spheres takes a
+    //  knock at once instead of as chains of binary collisions. Left to
+    //  the collisions: Walton's tangential restitution (beta0), which the
+    //  sweeps do not hold.
+    void impact
+    (
+        const BodyState& a,
+        const BodyState& b,
+        double gap,
+        double approach,
+        RestingContact& c
+    )
+    {
+        const ContactLaw law = pairLaw(*scene_.settings, a, b, approach);
+        if (law.tangentialRestitution != 0) return;
+        bool biased;
+        const double e = rules::overlapRestitution
+        (
+            law.restitution, -gap, approach, scene_.dt, biased
+        );
+        c.impact = true;
+        c.targetApproach = -e*approach;
         contacts_.push_back(c);
     }
 
@@ -241,13 +282,16 @@ public:
     //- Is the approach of pair (i, j, image k), seen at time now with
     //  separation d = x_i - x_j and relative velocity G, left to the resting
     //  solution of the next step instead of being a collision? Only for a
-    //  resting contact (see isResting), approaching slower than the resting
-    //  speed (what the solution did not converge, or a slow knock from a
-    //  collision of one of the two), and only while the overlap it leaves at
-    //  the end of the step stays within restingOverlap of the smaller
-    //  radius: a bed then carries slow knocks without echoing them back and
-    //  forth as chains of collisions. Harder knocks collide, at their time.
-    //  (Pairs only: a wall contact always collides.)
+    //  resting contact (see isResting; an impact of the step too), and only
+    //  while the overlap it leaves at the end of the step stays within
+    //  restingOverlap of the smaller radius: a bed then takes a knock from a
+    //  collision of one of the two at the next step's start, together with
+    //  the contacts it passes on to (as an impact if faster than the
+    //  resting speed, networkImpacts), instead of echoing it back and forth
+    //  as chains of binary collisions. Without networkImpacts only knocks
+    //  slower than the resting speed are left. Knocks that would overlap
+    //  more collide, at their time. (Pairs only: a wall contact always
+    //  collides.)
     bool leftToRest
     (
         int i,
@@ -260,7 +304,14 @@ public:
     {
         const double distance = d.norm();
         const double approach = -d.dot(G)/distance;
-        if (!(approach <= scene_.settings->restingSpeed)) return false;
+        if
+        (
+            !(approach <= scene_.settings->restingSpeed)
+         && !scene_.settings->networkImpacts
+        )
+        {
+            return false;
+        }
         const BodyState& a = scene_.states[i];
         const BodyState& b = scene_.states[j];
         const double endOverlap =
@@ -348,6 +399,7 @@ private:
     void solveNetworks(StepStatistics& stats)
     {
         stats.restingContacts = 0;
+        stats.restingImpacts = 0;
         stats.restingSweeps = 0;
         stats.restingRedone = 0;
         stats.restingUnsolved = 0;
@@ -388,6 +440,7 @@ private:
     static void add(const RestingSolution& solution, StepStatistics& stats)
     {
         stats.restingContacts += solution.contacts;
+        stats.restingImpacts += solution.impacts;
         stats.restingSweeps = std::max(stats.restingSweeps, solution.iterations);
         stats.restingRedone += solution.plain;
         stats.restingUnsolved += solution.unsolved;

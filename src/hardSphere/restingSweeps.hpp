@@ -36,6 +36,9 @@ struct RestingContact
     Vector wallVelocity = Vector::Zero();
     double friction = 0;                  //!< Coulomb f of the contact
     double targetApproach = 0;            //!< <= 0: wanted n.G0 after it
+    bool impact = false;                  //!< approaching faster than the
+                                          //   resting speed: an impact of
+                                          //   restitution -targetApproach/n.G0
 
     // Accumulated impulses (per unit of the contact's reduced mass they are
     // velocities; here true impulses, N s)
@@ -55,6 +58,7 @@ struct RestingContact
 struct RestingSolution
 {
     long contacts = 0;         //!< resting contacts solved together
+    long impacts = 0;          //!< of which impacts
     long pressed = 0;          //!< of which carried a normal impulse
     int iterations = 0;        //!< sweeps made
     double residual = 0;       //!< largest velocity correction of the last sweep

@@ -122,10 +122,18 @@ struct StepSettings
     double restingSpeed = 0;
     int restingSweeps = 50;             //!< most sweeps of their solution
 
-    //- A resting pair's slow approach is left to the next step's solution
-    //  while the overlap it leaves is within this fraction of the smaller
-    //  radius (otherwise it collides)
-    double restingOverlap = 5e-7;
+    //- Touching pairs approaching faster than restingSpeed are impacts
+    //  resolved together with the resting contacts (Moreau's impact law,
+    //  restitution as the collision's), and a knock of any speed on a
+    //  resting pair is left to the next step's solution (within
+    //  restingOverlap); off: they collide, as binary collisions
+    bool networkImpacts = true;
+
+    //- A knock on a resting pair is left to the next step's solution while
+    //  the overlap it leaves is within this fraction of the smaller radius
+    //  (otherwise it collides); without networkImpacts only knocks slower
+    //  than restingSpeed are
+    double restingOverlap = 1e-3;
 
     //- Translations of periodic (cyclic) boundaries: a body also meets the
     //  images of the others shifted by any sum of +-1 of each
@@ -176,6 +184,8 @@ struct StepStatistics
     long overlapBias = 0;         //!< overlapping contacts given a larger e
     long wallOverlaps = 0;        //!< bodies inside a wall at the step's start
     long restingContacts = 0;     //!< resolved as resting (plastic) contacts
+                                  //   or impacts together with them
+    long restingImpacts = 0;      //!< of which impacts (networkImpacts)
     int restingSweeps = 0;        //!< most sweeps they needed in a step
     long restingRedone = 0;       //!< solutions the energy guard redid plainly
     long restingUnsolved = 0;     //!< solutions the guard left to the collisions
@@ -203,6 +213,7 @@ struct StepStatistics
         v("bias", sum, s.overlapBias...);
         v("wallOverlaps", sum, s.wallOverlaps...);
         v("resting", sum, s.restingContacts...);
+        v("impacts", sum, s.restingImpacts...);
         v("sweeps", max, s.restingSweeps...);
         v("redone", sum, s.restingRedone...);
         v("unsolved", sum, s.restingUnsolved...);

@@ -279,7 +279,7 @@ public:
         carried_.clear();
         for (const RestingContact& c : contacts)
         {
-            if (!(c.normalImpulse > 0)) continue;
+            if (!(c.normalImpulse > 0) || c.impact) continue;
             if (const auto key = keyOf(c, states, faces))
             {
                 carried_.push_back

@@ -258,11 +258,69 @@ TEST(RestingContacts, ColumnOnAFloorComesToRestWithoutCollisions)
         EXPECT_LT((bodies[i].position - column[i].position).norm(), 1e-6*r) << i;
     }
 
-    // A real impact on the column is still a binary collision
-    bodies.back().velocity.z() = -1.0;
-    const auto impact = resolver.resolve(bodies, dt, s, out);
-    EXPECT_GT(impact.pairCollisions, 0);
-    EXPECT_EQ(impact.restingContacts, 19);        // the top contact is not
+    // A real impact on the column: as a binary collision (networkImpacts
+    // off, the top contact is not resting), or taken by the column at once,
+    // an impact solved with the resting contacts. Converged, the column
+    // below rests on the floor as one body, so the striker rebounds as
+    // from a wall, at e times its approach u, the others keep still, and
+    // the energy lost is the striker's m (1 - e^2 u^2)/2 (it came at 1 m/s)
+    // and the column's m kick^2/2 a sphere (stopped on the floor). Within the sweep cap
+    // (50) the knock reaches part of the column only, as a wave would
+    // within a step: no collision, no energy gained, the column's momentum
+    // taken up from the floor alone (upwards), the striker rebounding at
+    // most e u.
+    std::vector<Body> struck = bodies;
+    struck.back().velocity.z() = -1.0;
+    const double u = 1.0 - kick, e = s.pairLaw.restitution;   // its approach
+    auto momentum = [&](const std::vector<Body>& b, const std::vector<BodyOutcome>* o)
+    {
+        double p = 0;
+        for (std::size_t i = 0; i < b.size(); ++i) p += m*(o ? (*o)[i].velocity.z() : b[i].velocity.z());
+        return p;
+    };
+    StepSettings binary = s, converged = s;
+    binary.networkImpacts = false;
+    converged.restingSweeps = 5000;
+    for (const StepSettings* settings : {&binary, &s, &converged})
+    {
+        StepResolver r;
+        r.setWalls(boxWalls(Vector::Zero(), Vector(0.1, 0.1, 1.0)));
+        r.carried() = resolver.carried();
+        const auto step = r.resolve(struck, dt, *settings, out);
+        if (settings == &binary)
+        {
+            EXPECT_GT(step.pairCollisions, 0);
+            EXPECT_EQ(step.restingContacts, 19);        // the top contact is not
+            EXPECT_EQ(step.restingImpacts, 0);
+            continue;
+        }
+        double others = 0;
+        for (int i = 0; i < 19; ++i) others = std::max(others, out[i].velocity.norm());
+        std::printf("RESULT column struck at 1 m/s, %d sweeps: striker %.6f m/s "
+                    "(e u = %.6f), the others up to %.2e m/s\n",
+                    step.restingSweeps, out.back().velocity.z(), e*u, others);
+        EXPECT_EQ(step.restingContacts, 20);
+        EXPECT_EQ(step.restingImpacts, 1);
+        EXPECT_EQ(step.pairCollisions + step.wallCollisions, 0);
+        EXPECT_GT(step.energyDissipated, 0);
+        EXPECT_GT(momentum(struck, &out), momentum(struck, nullptr));
+        if (settings == &converged)
+        {
+            EXPECT_LT(step.restingSweeps, converged.restingSweeps);
+            // the sweeps stop at corrections below restingPrecision of the
+            // resting speed (1e-6 m/s); 20 contacts in series leave up to
+            // about 20 times that
+            const double tolerance = 20*rules::restingPrecision*s.restingSpeed;
+            EXPECT_NEAR(out.back().velocity.z(), e*u, tolerance);
+            EXPECT_LT(others, tolerance);
+            EXPECT_NEAR(step.energyDissipated, 0.5*m*(1 - e*e*u*u) + 19*0.5*m*kick*kick, m*u*tolerance);
+        }
+        else
+        {
+            EXPECT_GT(out.back().velocity.z(), 0);
+            EXPECT_LE(out.back().velocity.z(), e*u*(1 + 1e-12));
+        }
+    }
 }
 
 // A pile at rest makes no collision: 200 spheres dropped into a slab six

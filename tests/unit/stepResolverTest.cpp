@@ -498,8 +498,9 @@ TEST(StepResolver, TouchingLatticeWithRoundOffDoesNotChatter)
 // the resting contacts' sweeps) the core goes by identity. A walled gas,
 // ordered and single pass, and a pile of touching spheres on a floor
 // under gravity with resting contacts and a cradle of simultaneous
-// impacts, each resolved for 5 steps in the given order and in a shuffled
-// one: the same outcome for each identity, bit for bit.
+// impacts (as binary collisions, and as impacts solved with the resting
+// contacts, networkImpacts), each resolved for 5 steps in the given order
+// and in a shuffled one: the same outcome for each identity, bit for bit.
 TEST(StepResolver, OutcomeDoesNotDependOnTheOrderOfTheBodies)
 {
     const double L = 0.02, r = 0.0005;
@@ -526,15 +527,18 @@ TEST(StepResolver, OutcomeDoesNotDependOnTheOrderOfTheBodies)
     StepSettings resting = settingsWith(0.5, 0.4);
     resting.restingSpeed = 0.05;
     resting.contactDuration = 1e-7;
+    resting.networkImpacts = false;
+    StepSettings impacts = resting;
+    impacts.networkImpacts = true;
     for (const Case& c : {Case{gas, gasOrdered, 2e-4}, Case{gas, gasSingle, 2e-4},
-                          Case{pile, resting, 1e-4}})
+                          Case{pile, resting, 1e-4}, Case{pile, impacts, 1e-4}})
     {
         std::vector<Body> a = c.bodies, b = c.bodies;
         std::shuffle(b.begin(), b.end(), std::mt19937(5));
         StepResolver ra, rb;
         ra.setWalls(boxWalls(Vector::Zero(), Vector::Constant(L)));
         rb.setWalls(boxWalls(Vector::Zero(), Vector::Constant(L)));
-        long events = 0, restingContacts = 0;
+        long events = 0, restingContacts = 0, restingImpacts = 0;
         for (int step = 0; step < 5; ++step)
         {
             std::vector<BodyOutcome> oa, ob;
@@ -544,6 +548,7 @@ TEST(StepResolver, OutcomeDoesNotDependOnTheOrderOfTheBodies)
             EXPECT_EQ(sa.wallCollisions, sb.wallCollisions);
             events += sa.pairCollisions + sa.wallCollisions;
             restingContacts += sa.restingContacts;
+            restingImpacts += sa.restingImpacts;
             std::map<std::int64_t, int> placeInB;
             for (std::size_t k = 0; k < b.size(); ++k) placeInB[b[k].id.index] = k;
             for (std::size_t k = 0; k < a.size(); ++k)
@@ -569,7 +574,17 @@ TEST(StepResolver, OutcomeDoesNotDependOnTheOrderOfTheBodies)
             // (it keeps the ranks of a step whose identities did not move)
             if (step % 2 == 1) std::shuffle(b.begin(), b.end(), std::mt19937(17 + step));
         }
-        EXPECT_GT(events, 5);                 // the steps had work to do
+        // the steps had work to do: collisions, or the cradle's impacts
+        // solved with the resting contacts
+        if (c.settings.restingSpeed > 0 && c.settings.networkImpacts)
+        {
+            EXPECT_GE(restingImpacts, 2);     // the two strikers' knocks
+            EXPECT_GT(events, 0);
+        }
+        else
+        {
+            EXPECT_GT(events, 5);
+        }
         if (c.settings.restingSpeed > 0)
         {
             EXPECT_GT(restingContacts, 20);

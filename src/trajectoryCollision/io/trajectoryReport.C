@@ -163,6 +163,7 @@ std::vector<Foam::trajectoryReport::column> Foam::trajectoryReport::columns
         stat(t, "bias", "sumBias", "", N),
         stat(t, "dissipated", "sumDissipated", "", N),
         stat(s, "resting", "resting", "resting", R),
+        stat(s, "impacts", "impacts", "impacts", R),
         stat(s, "sweeps", "sweeps", "sweeps", R),
         value("cpu", cpu, "cpu", A, " ms", 1e3),
         stat(s, "redone", "redone", "guard redone", R),

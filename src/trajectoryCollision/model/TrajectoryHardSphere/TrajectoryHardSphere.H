@@ -162,11 +162,20 @@ Usage
                             //   approaching slower are resting contacts,
                             //   resolved together as plastic contacts with
                             //   Coulomb friction (beds, piles, hoppers)
-        restingOverlap 5e-7; // optional, default 5e-7: a resting pair
-                            //   knocked slower than restingSpeed during the
-                            //   step is left to the next step's resting
-                            //   solution (no collision) while the overlap
-                            //   it leaves is within this fraction of r
+        networkImpacts on;  // optional, default on: pairs touching at the
+                            //   start of a step and approaching faster than
+                            //   restingSpeed are impacts solved together
+                            //   with the resting contacts (Moreau's impact
+                            //   law, the collision's restitution), so that a
+                            //   bed takes a knock at once instead of as
+                            //   chains of binary collisions; off: they
+                            //   collide (binary, TC rule)
+        restingOverlap 1e-3; // optional, default 1e-3: a resting pair
+                            //   knocked during the step (networkImpacts
+                            //   off: slower than restingSpeed) is left to
+                            //   the next step's resting solution (no
+                            //   collision) while the overlap it leaves is
+                            //   within this fraction of r
         parcels   equivalentVolume; // optional, default; or particle: how a
                             //   parcel of nParticle particles collides with
                             //   the other parcels: as one sphere of its

@@ -39,7 +39,7 @@ Foam::trajectoryCoeffs::trajectoryCoeffs
             "e", "mu", "beta0", "lubrication", "walls", "rotation", "ordered",
             "maxEventsPerParcel", "contactDuration", "restingSpeed",
             "restingOverlap", "sortInterval", "erosion", "parcels",
-            "scaleRestitution", "parallel"
+            "scaleRestitution", "parallel", "networkImpacts"
         }),
         context
     );
@@ -191,8 +191,11 @@ void Foam::trajectoryCoeffs::readGuards
         );
     }
 
+    settings.networkImpacts =
+        readSwitch(dict, "networkImpacts", true, context);
+
     settings.restingOverlap =
-        dict.lookupOrDefault<scalar>("restingOverlap", 5e-7);
+        dict.lookupOrDefault<scalar>("restingOverlap", 1e-3);
     checkScalar
     (
         dict, "restingOverlap", settings.restingOverlap, scalarRange::ge0(),

@@ -116,7 +116,7 @@ private:
         void readParcels(const dictionary& dict, const word& context);
 
         //- maxEventsPerParcel, contactDuration, restingSpeed,
-        //  restingOverlap, sortInterval
+        //  networkImpacts, restingOverlap, sortInterval
         void readGuards(const dictionary& dict, const word& context);
 
         //- The walls entries: each handled patch with its law

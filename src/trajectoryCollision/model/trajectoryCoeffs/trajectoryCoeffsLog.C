@@ -122,8 +122,16 @@ void Foam::trajectoryCoeffs::logResting(const bool gravity) const
     }
     if (automaticRestingSpeed ? gravity : settings.restingSpeed > 0)
     {
-        Info<< ", slow knocks left to the next step up to restingOverlap "
-            << settings.restingOverlap << " r";
+        if (settings.networkImpacts)
+        {
+            Info<< ", touching impacts solved with them (networkImpacts on)"
+                << ", knocks left to the next step up to restingOverlap ";
+        }
+        else
+        {
+            Info<< ", slow knocks left to the next step up to restingOverlap ";
+        }
+        Info<< settings.restingOverlap << " r";
     }
     else if (!automaticRestingSpeed)
     {
