@@ -263,26 +263,35 @@ public:
         std::sort(contacts_.begin() + first, contacts_.begin() + last, before);
     }
 
-    //- Is the contact of body i with partner (image k) a resting contact
-    //  (found as one at the start of this step)?
-    bool isResting(int i, int partner, int k) const
+    //- The contact of body i with partner (image k) if it is a resting
+    //  contact (found as one at the start of this step), else null
+    const RestingContact* restingContact(int i, int partner, int k) const
     {
-        if (begin_.empty()) return false;
+        if (begin_.empty()) return nullptr;
         for (int m = begin_[i]; m < end_[i]; ++m)
         {
             const RestingContact& c = contacts_[m];
             if (c.partner == partner && c.image == k)
             {
-                return true;
+                return &c;
             }
         }
-        return false;
+        return nullptr;
+    }
+
+    //- Is the contact of body i with partner (image k) a resting contact?
+    bool isResting(int i, int partner, int k) const
+    {
+        return restingContact(i, partner, k) != nullptr;
     }
 
     //- Is the approach of pair (i, j, image k), seen at time now with
     //  separation d = x_i - x_j and relative velocity G, left to the resting
     //  solution of the next step instead of being a collision? Only for a
-    //  resting contact (see isResting; an impact of the step too), and only
+    //  resting contact (see isResting; an impact of the step too), a knock
+    //  faster than the resting speed only if the contact is pressed (it
+    //  carries an impulse: a bed's contact, not two spheres that happened
+    //  to be near, whose collisions stay exact), and only
     //  while the overlap it leaves at the end of the step stays within
     //  restingOverlap of the smaller radius: a bed then takes a knock from a
     //  collision of one of the two at the next step's start, together with
@@ -304,11 +313,8 @@ public:
     {
         const double distance = d.norm();
         const double approach = -d.dot(G)/distance;
-        if
-        (
-            !(approach <= scene_.settings->restingSpeed)
-         && !scene_.settings->networkImpacts
-        )
+        const bool slow = approach <= scene_.settings->restingSpeed;
+        if (!slow && !scene_.settings->networkImpacts)
         {
             return false;
         }
@@ -317,9 +323,17 @@ public:
         const double endOverlap =
             a.sphere.radius + b.sphere.radius - distance
           + std::max(approach, 0.0)*(scene_.dt - now);
-        return endOverlap
-                <= scene_.settings->restingOverlap*std::min(a.sphere.radius, b.sphere.radius)
-            && (scene_.after(j, i) ? isResting(i, j, k) : isResting(j, i, k));
+        if
+        (
+            !(endOverlap
+           <= scene_.settings->restingOverlap*std::min(a.sphere.radius, b.sphere.radius))
+        )
+        {
+            return false;
+        }
+        const RestingContact* c =
+            scene_.after(j, i) ? restingContact(i, j, k) : restingContact(j, i, k);
+        return c && (slow || c->normalImpulse > 0);
     }
 
     //- Resolve the resting contacts; true when a velocity changed.
@@ -376,6 +390,7 @@ private:
             find(i);
             end_[i] = contacts_.size();
         }
+        keepImpactsInNetworks(n);
         walls_.markLoaded(contacts_);
         found_.swap(contacts_);
         contacts_.clear();
@@ -388,6 +403,45 @@ private:
             end_[i] = contacts_.size();
             inCanonicalOrder(begin_[i], end_[i]);
         }
+    }
+
+    std::vector<int> touching_;     //!< (contacts of each body, of findAll)
+
+    //- The impacts found kept only within networks: of a pair of which a
+    //  body touches something else too (another partner, a wall); a pair
+    //  alone collides, exactly, as two spheres of a gas do
+    void keepImpactsInNetworks(int n)
+    {
+        bool any = false;
+        for (const RestingContact& c : contacts_) any = any || c.impact;
+        if (!any) return;
+        assignWithRoom(touching_, n, 0);
+        for (const RestingContact& c : contacts_)
+        {
+            ++touching_[c.body];
+            if (!c.wall()) ++touching_[c.partner];
+        }
+        int kept = 0;
+        for (int i = 0; i < n; ++i)
+        {
+            touching_[i] += walls_.deferredOf(i);
+        }
+        for (int i = 0; i < n; ++i)
+        {
+            const int first = kept;
+            for (int m = begin_[i]; m < end_[i]; ++m)
+            {
+                const RestingContact& c = contacts_[m];
+                if (c.impact && touching_[c.body] < 2 && touching_[c.partner] < 2)
+                {
+                    continue;
+                }
+                contacts_[kept++] = c;
+            }
+            begin_[i] = first;
+            end_[i] = kept;
+        }
+        contacts_.resize(kept);
     }
 
     //- Each network solved on its own; the statistics of the counted ones

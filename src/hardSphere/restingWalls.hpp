@@ -71,6 +71,9 @@ public:
         end_[c.body] = deferred_.size();
     }
 
+    //- How many wall contacts of body i wait for its network
+    int deferredOf(int i) const { return end_[i] - begin_[i]; }
+
     //- The bodies of the step's resting pair contacts are loaded
     void markLoaded(const std::vector<RestingContact>& contacts)
     {

@@ -412,9 +412,11 @@ class BedRestart(unittest.TestCase):
 
     def test_column(self):
         ref, _ = self.check("column", 1)
-        # at rest on the floor at T: a column of touching spheres
+        # at rest on the floor at T: a column of touching spheres, each
+        # contact below within the overlap a knock left to the next step may
+        # leave (restingOverlap, default 1e-3 R)
         for i, p in enumerate(sorted(ref, key=lambda p: p.x[2])):
-            self.assertAlmostEqual(p.x[2], R + 2 * R * i, delta=1e-6 * R)
+            self.assertAlmostEqual(p.x[2], R + 2 * R * i, delta=1e-6 * R + 1e-3 * R * i)
         self.check("column", 2)
 
     def test_pile(self):

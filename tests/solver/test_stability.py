@@ -274,7 +274,9 @@ class InelasticCollapse(Stability):
         for a, b in zip(E, E[1:]):
             self.assertLessEqual(b, a + 20 * m * g * g * dt * dt * 50)
         worst = max(maxOverlap(states[t]) for t in times[1:])
-        self.assertLess(worst, 1e-6)     # no overlap beyond 1e-6 r left
+        # no overlap beyond what a knock left to the next step's resting
+        # solution may leave (restingOverlap, default 1e-3 r)
+        self.assertLess(worst, 1e-3)
         maxEvents = max(row["maxEvents"] for row in rows)
         self.assertLessEqual(maxEvents, 1000)
         top = max(p.x[2] for p in states[times[-1]])

@@ -501,6 +501,8 @@ TEST(StepResolver, TouchingLatticeWithRoundOffDoesNotChatter)
 // impacts (as binary collisions, and as impacts solved with the resting
 // contacts, networkImpacts), each resolved for 5 steps in the given order
 // and in a shuffled one: the same outcome for each identity, bit for bit.
+// (A striker comes down on the pile, touching it: with networkImpacts the
+// pile takes it as an impact solved with its resting contacts.)
 TEST(StepResolver, OutcomeDoesNotDependOnTheOrderOfTheBodies)
 {
     const double L = 0.02, r = 0.0005;
@@ -518,6 +520,8 @@ TEST(StepResolver, OutcomeDoesNotDependOnTheOrderOfTheBodies)
         pile.push_back(makeBody(Vector(0.2*L + 2*r*k, 0.3*L, 5*r), Vector::Zero(), r, 1e-6));
     pile.push_back(makeBody(Vector(0.2*L - 2*r - 1e-4, 0.3*L, 5*r), Vector(1, 0, 0), r, 1e-6));
     pile.push_back(makeBody(Vector(0.2*L + 8*r + 1e-4, 0.3*L, 5*r), Vector(-1, 0, 0), r, 1e-6));
+    // a striker touching the top of the pile, coming down on it
+    pile.push_back(makeBody(Vector(L/2, L/2, 7*r), Vector(0, 0, -0.5), r, 1e-6));
     pile = withIds(pile);
     for (Body& b : pile) b.acceleration = Vector(0, 0, -9.81);
 
@@ -578,8 +582,8 @@ TEST(StepResolver, OutcomeDoesNotDependOnTheOrderOfTheBodies)
         // solved with the resting contacts
         if (c.settings.restingSpeed > 0 && c.settings.networkImpacts)
         {
-            EXPECT_GE(restingImpacts, 2);     // the two strikers' knocks
-            EXPECT_GT(events, 0);
+            EXPECT_GE(restingImpacts, 1);     // the striker's
+            EXPECT_GT(events, 5);
         }
         else
         {
