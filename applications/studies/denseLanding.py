@@ -11,7 +11,8 @@ e = 0.9, mu = 0.3, pairs the same), under gravity, in vacuum, through
 icoUncoupledKinematicParcelFoam at dt = 1e-4 s, to 0.35 s: they fall,
 land on the floor and each other, and come to rest. For the trajectory
 model: pair and wall collisions per step, those the TC rule made elastic,
-resting contacts, and the model's CPU per step (collisions.dat); for
+resting contacts (of which impacts), and the model's CPU per step
+(collisions.dat); for
 pairCollision (pairSpringSliderDashpot, E = 1e8 Pa, alpha 0.076 for
 e = 0.9, its own sub-cycles) and none: the solver's CPU. The bed as it
 ends: the height of its centre of mass and of its top (the mean of the 20
@@ -105,14 +106,15 @@ def table(results, n, end, elapsed):
     rows = results["trajectory"]["rows"]
     L += ["", "The trajectory model by phase (means per step):", "",
           "| phase [s] | pair collisions | wall collisions | elastic by the TC rule | resting contacts "
-          "| model CPU [ms] |", "|---|---:|---:|---:|---:|---:|"]
+          "| of which impacts | model CPU [ms] |", "|---|---:|---:|---:|---:|---:|---:|"]
     for a, b in ((0, 0.1), (0.1, 0.2), (0.2, 0.25), (0.25, end)):
         sel = [r for r in rows if a < r["time"] <= b + 1e-12]
         if not sel:
             continue
         mean = lambda k: sum(r.get(k, 0) for r in sel) / len(sel)  # noqa: E731
-        L.append("| %g-%g | %.0f | %.0f | %.0f | %.0f | %.2f |" % (
-            a, b, mean("pair"), mean("wall"), mean("tc"), mean("resting"), 1e3 * mean("cpu")))
+        L.append("| %g-%g | %.0f | %.0f | %.0f | %.0f | %.0f | %.2f |" % (
+            a, b, mean("pair"), mean("wall"), mean("tc"), mean("resting"), mean("impacts"),
+            1e3 * mean("cpu")))
     L += ["", "![collisions per step of the landing](denseLanding.png)", ""]
     sym = results.get("symmetry")
     if sym:
@@ -140,7 +142,8 @@ def plot(results, path):
     t = [r["time"] for r in rows]
     fig, ax = plt.subplots(1, 2, figsize=(10, 3.8))
     for k, label in (("pair", "pair collisions"), ("wall", "wall collisions"),
-                     ("tc", "elastic by the TC rule"), ("resting", "resting contacts")):
+                     ("tc", "elastic by the TC rule"), ("resting", "resting contacts"),
+                     ("impacts", "of which impacts")):
         ax[0].plot(t, [max(r.get(k, 0), 0.5) for r in rows], label=label, lw=0.8)
     ax[0].set_yscale("log")
     ax[0].set_xlabel("time [s]")

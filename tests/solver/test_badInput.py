@@ -356,6 +356,10 @@ class BadInput(unittest.TestCase):
         self.expectFatal("scaleRestitution", {"e": 0.9, "mu": 0.3, "scaleRestitution": "maybe"},
                          ["scaleRestitution = maybe", "not a switch", "true or false"])
 
+    def test_networkImpactsNotBool(self):
+        self.expectFatal("networkImpacts", {"e": 0.9, "mu": 0.3, "networkImpacts": "sometimes"},
+                         ["networkImpacts = sometimes", "not a switch", "true or false"])
+
     def test_scaleRestitutionWithParticle(self):
         self.expectFatal("scaleWithParticle", {"e": 0.9, "mu": 0.3, "parcels": "particle",
                                                "scaleRestitution": True},

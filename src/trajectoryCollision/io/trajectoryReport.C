@@ -67,7 +67,9 @@ namespace
             << " cpu), least and most over the processors [s]" << nl
             << "# restingAcross: resting networks (parcels joined by resting"
             << " contacts) of a processor's parcels with copies of others', summed:"
-            << " solved by those processors together" << nl;
+            << " solved by those processors together" << nl
+            << "# impacts: of the resting contacts, impacts of touching pairs"
+            << " solved with them (networkImpacts)" << nl;
     }
 }
 
@@ -163,7 +165,6 @@ std::vector<Foam::trajectoryReport::column> Foam::trajectoryReport::columns
         stat(t, "bias", "sumBias", "", N),
         stat(t, "dissipated", "sumDissipated", "", N),
         stat(s, "resting", "resting", "resting", R),
-        stat(s, "impacts", "impacts", "impacts", R),
         stat(s, "sweeps", "sweeps", "sweeps", R),
         value("cpu", cpu, "cpu", A, " ms", 1e3),
         stat(s, "redone", "redone", "guard redone", R),
@@ -183,7 +184,8 @@ std::vector<Foam::trajectoryReport::column> Foam::trajectoryReport::columns
         value("exchangeMax", p.exchangeMax, "exchanges max", P, " ms", 1e3),
         value("cpuMeanMin", p.cpuMeanMin, "", N, "", 1),
         value("cpuMeanMax", p.cpuMeanMax, "", N, "", 1),
-        count("restingAcross", p.restingAcross, "resting across", P)
+        count("restingAcross", p.restingAcross, "resting across", P),
+        stat(s, "impacts", "impacts", "impacts", R)
     };
 }
 
