@@ -38,7 +38,9 @@
 // would end with more energy than the contacts began with is discarded and
 // the solution made again from zero impulses; a solution from zero that
 // ends with more (the conjugate steps) is made again by plain Gauss-Seidel,
-// and if that too ends with more, the velocities are left as they were and
+// and if that too ends with more, impacts among them are made plastic
+// (Moreau's impact law is not always dissipative in a network), and if
+// that too ends with more, the velocities are left as they were and
 // the step's binary collisions take the contacts. So the resting contacts
 // never add kinetic energy (in the frame of the walls; walls moving apart
 // may do work, and are not guarded).
@@ -180,9 +182,20 @@ struct EnergyGuard
     }
 };
 
+//- Any impacts among the contacts?
+inline bool hasImpacts(const std::vector<RestingContact>& contacts)
+{
+    for (const RestingContact& c : contacts)
+    {
+        if (c.impact) return true;
+    }
+    return false;
+}
+
 //- The sweeps of a solution, guarded: from the warm start, then (if the
 //  energy in the walls' frame rose) from zero impulses, then by plain
-//  Gauss-Seidel, and at last none (the contacts left to the collisions).
+//  Gauss-Seidel, then with the impacts made plastic (if any), and at last
+//  none (the contacts left to the collisions).
 //  The contacts' constants are set and the guard's velocities saved.
 //  coupling: Alone, or Shared (restingCoupling.hpp: every decision taken
 //  on figures combined over the resolvers, alike on all).
@@ -239,6 +252,20 @@ void guardedSweeps
         startAgain();
         sweeps(false);
         solution.plain = true;
+    }
+    if (guarded && rose() && coupling.largest(hasImpacts(contacts) ? 1.0 : 0.0) > 0)
+    {
+        // Moreau's impact law adds energy in some networks (simultaneous
+        // impacts are not always dissipative): the impacts made plastic,
+        // by plain Gauss-Seidel
+        for (RestingContact& c : contacts)
+        {
+            if (c.impact) c.targetApproach = c.plasticTarget;
+        }
+        startAgain();
+        sweeps(false);
+        solution.plain = true;
+        solution.plasticImpacts = true;
     }
     if (guarded && rose())
     {

@@ -116,16 +116,18 @@ class RestingStep
         c.body = i;
         c.normal = d/distance;
         const double approach = c.normal.dot(a.sphere.velocity - v);
+        const double plastic = gap > 0 ? gap/scene_.dt
+          : approach > 0 ? -std::min(-gap/scene_.dt, approach) : 0.0;
         if (approach > speed)
         {
+            c.plasticTarget = plastic;
             if (partner && scene_.settings->networkImpacts)
             {
                 impact(a, *partner, gap, approach, c);
             }
             return;
         }
-        c.targetApproach = gap > 0 ? gap/scene_.dt
-          : approach > 0 ? -std::min(-gap/scene_.dt, approach) : 0.0;
+        c.targetApproach = plastic;
         if (c.wall() && !RestingWalls::restsAlone(scene_, a, c, gap, v))
         {
             walls_.defer(c);
@@ -457,6 +459,7 @@ private:
         stats.restingSweeps = 0;
         stats.restingRedone = 0;
         stats.restingUnsolved = 0;
+        stats.plasticImpacts = 0;
         stats.restingAcross = 0;
         shared_.clear();
         owned_.clear();
@@ -498,6 +501,7 @@ private:
         stats.restingSweeps = std::max(stats.restingSweeps, solution.iterations);
         stats.restingRedone += solution.plain;
         stats.restingUnsolved += solution.unsolved;
+        stats.plasticImpacts += solution.plasticImpacts;
         stats.energyDissipated += solution.energyDissipated;
     }
 

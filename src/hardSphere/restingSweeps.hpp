@@ -39,6 +39,8 @@ struct RestingContact
     bool impact = false;                  //!< approaching faster than the
                                           //   resting speed: an impact of
                                           //   restitution -targetApproach/n.G0
+    double plasticTarget = 0;             //!< an impact's target made
+                                          //   plastic (the energy guard's)
 
     // Accumulated impulses (per unit of the contact's reduced mass they are
     // velocities; here true impulses, N s)
@@ -65,6 +67,7 @@ struct RestingSolution
     double energyDissipated = 0;
     bool plain = false;        //!< redone by plain Gauss-Seidel (energy guard)
     bool unsolved = false;     //!< left to the collisions (energy guard)
+    bool plasticImpacts = false;   //!< impacts made plastic (energy guard)
 };
 
 namespace detail {

@@ -186,6 +186,8 @@ struct StepStatistics
     long restingContacts = 0;     //!< resolved as resting (plastic) contacts
                                   //   or impacts together with them
     long restingImpacts = 0;      //!< of which impacts (networkImpacts)
+    long plasticImpacts = 0;      //!< solutions whose impacts the energy
+                                  //   guard made plastic
     int restingSweeps = 0;        //!< most sweeps they needed in a step
     long restingRedone = 0;       //!< solutions the energy guard redid plainly
     long restingUnsolved = 0;     //!< solutions the guard left to the collisions
@@ -214,6 +216,7 @@ struct StepStatistics
         v("wallOverlaps", sum, s.wallOverlaps...);
         v("resting", sum, s.restingContacts...);
         v("impacts", sum, s.restingImpacts...);
+        v("plasticImpacts", sum, s.plasticImpacts...);
         v("sweeps", max, s.restingSweeps...);
         v("redone", sum, s.restingRedone...);
         v("unsolved", sum, s.restingUnsolved...);

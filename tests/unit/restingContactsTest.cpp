@@ -178,6 +178,73 @@ TEST(RestingContacts, EnergyGuardNeverEndsAboveTheStart)
                 plain, unsolved);
 }
 
+// Impacts solved with resting contacts (networkImpacts): Moreau's impact
+// law is not always dissipative when several impacts meet at a body, so
+// the guard makes them plastic when the energy would rise (and leaves them
+// to the collisions when even that rises). Random networks of 6 spheres
+// and 9 contacts in random directions whose approaching contacts are
+// impacts (e in [0, 1]): the energy never ends above the start, the
+// guard's plastic step acts in some of them (without it those would be
+// left to the collisions), and where the impacts are kept they separate
+// at least e times as fast as they approached.
+TEST(RestingContacts, ImpactsNeverEndAboveTheStart)
+{
+    RandomPairs random(23);
+    const int n = 6, m = 9;
+    int plastic = 0, unsolved = 0, kept = 0;
+    for (int trial = 0; trial < 2000; ++trial)
+    {
+        std::vector<Sphere> spheres;
+        for (int i = 0; i < n; ++i)
+        {
+            spheres.push_back(makeSphere(0.002, random.uniform(2e-5, 1e-4),
+                                         random.vector(0.05), random.vector(5.0)));
+        }
+        std::vector<RestingContact> contacts;
+        std::vector<double> restitution, approach;
+        for (int k = 0; k < m; ++k)
+        {
+            RestingContact c;
+            c.body = k % n;
+            c.partner = (k % n + 1 + k/n) % n;
+            c.normal = random.vector(1.0).normalized();
+            c.friction = random.uniform(0, 1);
+            const double u = c.normal.dot(spheres[c.body].velocity - spheres[c.partner].velocity);
+            const double e = random.uniform(0, 1);
+            if (u > 0.01)
+            {
+                c.impact = true;
+                c.targetApproach = -e*u;
+                c.plasticTarget = 0;
+            }
+            contacts.push_back(c);
+            restitution.push_back(e);
+            approach.push_back(u);
+        }
+        const double E0 = totalEnergy(spheres);
+        const auto solution = solveRestingContacts(
+            contacts, [&](int i) -> Sphere& { return spheres[i]; }, trial % 2 == 0, 1e-9, 500);
+        plastic += solution.plasticImpacts;
+        unsolved += solution.unsolved;
+        EXPECT_LE(totalEnergy(spheres), E0) << "trial " << trial;
+        EXPECT_NEAR(solution.energyDissipated, E0 - totalEnergy(spheres), 1e-15);
+        if (solution.plasticImpacts || solution.unsolved || solution.residual > 1e-9) continue;
+        ++kept;
+        for (std::size_t k = 0; k < contacts.size(); ++k)
+        {
+            const RestingContact& c = contacts[k];
+            if (!c.impact) continue;
+            const double after =
+                c.normal.dot(spheres[c.body].velocity - spheres[c.partner].velocity);
+            EXPECT_LE(after, -restitution[k]*approach[k] + 1e-8) << "trial " << trial;
+        }
+    }
+    std::printf("RESULT impacts' energy guard: made plastic %d, unsolved %d, kept %d of 2000\n",
+                plastic, unsolved, kept);
+    EXPECT_GT(plastic, 0);
+    EXPECT_GT(kept, 1000);
+}
+
 // Without rotation the spins are left alone and the contact sticks on the
 // translational slip.
 TEST(RestingContacts, WithoutRotationSpinIsUntouched)

@@ -69,7 +69,8 @@ namespace
             << " contacts) of a processor's parcels with copies of others', summed:"
             << " solved by those processors together" << nl
             << "# impacts: of the resting contacts, impacts of touching pairs"
-            << " solved with them (networkImpacts)" << nl;
+            << " solved with them (networkImpacts); plasticImpacts: resting"
+            << " solutions whose impacts the energy guard made plastic" << nl;
     }
 }
 
@@ -185,7 +186,8 @@ std::vector<Foam::trajectoryReport::column> Foam::trajectoryReport::columns
         value("cpuMeanMin", p.cpuMeanMin, "", N, "", 1),
         value("cpuMeanMax", p.cpuMeanMax, "", N, "", 1),
         count("restingAcross", p.restingAcross, "resting across", P),
-        stat(s, "impacts", "impacts", "impacts", R)
+        stat(s, "impacts", "impacts", "impacts", R),
+        stat(s, "plasticImpacts", "plasticImpacts", "impacts made plastic", R)
     };
 }
 
