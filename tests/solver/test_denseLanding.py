@@ -85,12 +85,13 @@ class BedOnRanks(unittest.TestCase):
     first step starts cold (no impulses carried) and may go replicated;
     with slabs none after it. With every cell at random every sphere is at
     a boundary, the sweeps are Jacobi throughout and reach their cap (50)
-    in about 40 % of the steps (measured 121 of 300); what they leave
-    approaching is taken by the step's collisions (wall collisions the
-    serial run does not make), so there velocities agree within a tenth of
-    the resting speed (measured 0.035) and positions within that times the
-    time run. A step the halo check rejects is resolved replicated: a
-    counted fallback, asserted under half (measured 1 of 300)."""
+    in many steps (121 of 300 in one pile); what they leave approaching is
+    taken by the step's collisions (wall collisions the serial run does not
+    make), so there velocities agree within a tenth of the resting speed
+    (measured 0.006 to 0.02) and positions within that times the time run.
+    A step the halo check rejects is resolved replicated: a counted
+    fallback, asserted under half (measured 1 to 7 of 300). The resting
+    speed is the automatic one, 2 |g| deltaT."""
 
     END = 0.03
 
@@ -115,8 +116,9 @@ class BedOnRanks(unittest.TestCase):
 
     def test_sharedNetworksMatchSerial(self):
         serial, rows1 = self.run_bed(1, "simple")
-        # the automatic resting speed: the speed gravity adds in a step
-        speed = 9.81 * dl.DT
+        # the automatic resting speed: 2 |g| deltaT (twice the speed gravity
+        # adds in a step)
+        speed = 2 * 9.81 * dl.DT
         for nProcs, method in ((2, "simple"), (3, "random")):
             last, rows = self.run_bed(nProcs, method)
             self.assertEqual(len(last), len(serial))
