@@ -38,11 +38,10 @@
 // would end with more energy than the contacts began with is discarded and
 // the solution made again from zero impulses; a solution from zero that
 // ends with more (the conjugate steps) is made again by plain Gauss-Seidel,
-// and if that too ends with more, the velocities are left as they were and
-// the step's binary collisions take the contacts. With impacts among them,
-// a first solution that ends with more is made again from zero with the
-// impacts plastic (Moreau's impact law is not always dissipative where
-// impacts meet at a body), then as above. So the resting contacts
+// and if that too ends with more, impacts among them are made plastic
+// (Moreau's impact law is not always dissipative in a network), and if
+// that too ends with more, the velocities are left as they were and
+// the step's binary collisions take the contacts. So the resting contacts
 // never add kinetic energy (in the frame of the walls; walls moving apart
 // may do work, and are not guarded).
 //
@@ -194,9 +193,9 @@ inline bool hasImpacts(const std::vector<RestingContact>& contacts)
 }
 
 //- The sweeps of a solution, guarded: from the warm start, then (if the
-//  energy in the walls' frame rose) from zero impulses (with impacts
-//  among the contacts: made plastic), then by plain Gauss-Seidel, and at
-//  last none (the contacts left to the collisions).
+//  energy in the walls' frame rose) from zero impulses, then by plain
+//  Gauss-Seidel, then with the impacts made plastic (if any), and at last
+//  none (the contacts left to the collisions).
 //  The contacts' constants are set and the guard's velocities saved.
 //  coupling: Alone, or Shared (restingCoupling.hpp: every decision taken
 //  on figures combined over the resolvers, alike on all).
@@ -237,24 +236,10 @@ void guardedSweeps
     };
 
     const bool warm = coupling.largest(applyWarmStart(contacts, sphereOf)) > 0;
-    const bool impacts = coupling.largest(hasImpacts(contacts) ? 1.0 : 0.0) > 0;
     coupling.settle();
     sweeps(true);
 
-    if (guarded && impacts && rose())
-    {
-        // Moreau's impact law adds energy in some networks (simultaneous
-        // impacts are not always dissipative), or the warm start was a bad
-        // guess: from the step's own velocities, the impacts made plastic
-        for (RestingContact& c : contacts)
-        {
-            if (c.impact) c.targetApproach = c.plasticTarget;
-        }
-        startAgain();
-        sweeps(true);
-        solution.plasticImpacts = true;
-    }
-    else if (guarded && warm && rose())
+    if (guarded && warm && rose())
     {
         // A bad guess: start again from the step's own velocities
         startAgain();
@@ -267,6 +252,20 @@ void guardedSweeps
         startAgain();
         sweeps(false);
         solution.plain = true;
+    }
+    if (guarded && rose() && coupling.largest(hasImpacts(contacts) ? 1.0 : 0.0) > 0)
+    {
+        // Moreau's impact law adds energy in some networks (simultaneous
+        // impacts are not always dissipative): the impacts made plastic,
+        // by plain Gauss-Seidel
+        for (RestingContact& c : contacts)
+        {
+            if (c.impact) c.targetApproach = c.plasticTarget;
+        }
+        startAgain();
+        sweeps(false);
+        solution.plain = true;
+        solution.plasticImpacts = true;
     }
     if (guarded && rose())
     {
