@@ -187,6 +187,8 @@ def main():
         f.write("The stock DPMFoam Goldschmidt case with the trajectory model, every patch in "
                 "`walls` (symmetry planes included), e = 0.97, mu = 0.09; medians per step.\n\n")
         f.write("\n".join(lines) + "\n")
+        f.write("\n![counts and CPU per step of the landing](%s)\n"
+                % (os.path.splitext(os.path.basename(args.out))[0] + ".png"))
     png = os.path.splitext(os.path.abspath(args.out))[0] + ".png"
     plot(png, rows, steps, noneSteps)
     print("\n".join(lines))
