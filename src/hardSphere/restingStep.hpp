@@ -10,8 +10,8 @@
 #pragma once
 
 #include "arrayRoom.hpp"
-#include "contactLaws.hpp"
 #include "restingContacts.hpp"
+#include "restingImpacts.hpp"
 #include "restingCoupling.hpp"
 #include "restingNetworks.hpp"
 #include "restingWalls.hpp"
@@ -123,7 +123,10 @@ class RestingStep
             c.plasticTarget = plastic;
             if (partner && scene_.settings->networkImpacts)
             {
-                impact(a, *partner, gap, approach, c);
+                if (impacts::asImpact(*scene_.settings, a, *partner, gap, approach, scene_.dt, c))
+                {
+                    contacts_.push_back(c);
+                }
             }
             return;
         }
@@ -133,35 +136,6 @@ class RestingStep
             walls_.defer(c);
             return;
         }
-        contacts_.push_back(c);
-    }
-
-    //- Pair contact c of a and b, touching (gap) and approaching faster
-    //  than the resting speed: an impact, resolved together with the
-    //  resting contacts (Moreau's impact law: it separates at least e
-    //  times as fast as it approached, e shaped as a collision's by the
-    //  overlap it starts with). A network of touching spheres takes a
-    //  knock at once instead of as chains of binary collisions. Left to
-    //  the collisions: Walton's tangential restitution (beta0), which the
-    //  sweeps do not hold.
-    void impact
-    (
-        const BodyState& a,
-        const BodyState& b,
-        double gap,
-        double approach,
-        RestingContact& c
-    )
-    {
-        const ContactLaw law = pairLaw(*scene_.settings, a, b, approach);
-        if (law.tangentialRestitution != 0) return;
-        bool biased;
-        const double e = rules::overlapRestitution
-        (
-            law.restitution, -gap, approach, scene_.dt, biased
-        );
-        c.impact = true;
-        c.targetApproach = -e*approach;
         contacts_.push_back(c);
     }
 
@@ -183,6 +157,7 @@ class RestingStep
     }
 
     RestingNetworks networks_;
+    std::vector<int> touching_;         //!< (impacts::keepInNetworks's)
     detail::GuardWork guardWork_;       //!< the energy guard's memory
     std::vector<std::pair<int, int>> pairs_;    //!< (pairs)
 
@@ -281,27 +256,11 @@ public:
         return nullptr;
     }
 
-    //- Is the contact of body i with partner (image k) a resting contact?
-    bool isResting(int i, int partner, int k) const
-    {
-        return restingContact(i, partner, k) != nullptr;
-    }
-
     //- Is the approach of pair (i, j, image k), seen at time now with
     //  separation d = x_i - x_j and relative velocity G, left to the resting
     //  solution of the next step instead of being a collision? Only for a
-    //  resting contact (see isResting; an impact of the step too), a knock
-    //  faster than the resting speed only if the contact is pressed (it
-    //  carries an impulse: a bed's contact, not two spheres that happened
-    //  to be near, whose collisions stay exact), and only
-    //  while the overlap it leaves at the end of the step stays within
-    //  restingOverlap of the smaller radius: a bed then takes a knock from a
-    //  collision of one of the two at the next step's start, together with
-    //  the contacts it passes on to (as an impact if faster than the
-    //  resting speed, networkImpacts), instead of echoing it back and forth
-    //  as chains of binary collisions. Without networkImpacts only knocks
-    //  slower than the resting speed are left. Knocks that would overlap
-    //  more collide, at their time. (Pairs only: a wall contact always
+    //  resting contact of this step (see restingContact), as
+    //  impacts::knockLeft decides. (Pairs only: a wall contact always
     //  collides.)
     bool leftToRest
     (
@@ -313,29 +272,13 @@ public:
         double now
     ) const
     {
-        const double distance = d.norm();
-        const double approach = -d.dot(G)/distance;
-        const bool slow = approach <= scene_.settings->restingSpeed;
-        if (!slow && !scene_.settings->networkImpacts)
-        {
-            return false;
-        }
-        const BodyState& a = scene_.states[i];
-        const BodyState& b = scene_.states[j];
-        const double endOverlap =
-            a.sphere.radius + b.sphere.radius - distance
-          + std::max(approach, 0.0)*(scene_.dt - now);
-        if
-        (
-            !(endOverlap
-           <= scene_.settings->restingOverlap*std::min(a.sphere.radius, b.sphere.radius))
-        )
-        {
-            return false;
-        }
         const RestingContact* c =
             scene_.after(j, i) ? restingContact(i, j, k) : restingContact(j, i, k);
-        return c && (slow || c->normalImpulse > 0);
+        return c && impacts::knockLeft
+        (
+            *scene_.settings, scene_.states[i], scene_.states[j], d, G,
+            scene_.dt - now, *c
+        );
     }
 
     //- Resolve the resting contacts; true when a velocity changed.
@@ -392,7 +335,7 @@ private:
             find(i);
             end_[i] = contacts_.size();
         }
-        keepImpactsInNetworks(n);
+        impacts::keepInNetworks(contacts_, begin_, end_, walls_, touching_);
         walls_.markLoaded(contacts_);
         found_.swap(contacts_);
         contacts_.clear();
@@ -405,45 +348,6 @@ private:
             end_[i] = contacts_.size();
             inCanonicalOrder(begin_[i], end_[i]);
         }
-    }
-
-    std::vector<int> touching_;     //!< (contacts of each body, of findAll)
-
-    //- The impacts found kept only within networks: of a pair of which a
-    //  body touches something else too (another partner, a wall); a pair
-    //  alone collides, exactly, as two spheres of a gas do
-    void keepImpactsInNetworks(int n)
-    {
-        bool any = false;
-        for (const RestingContact& c : contacts_) any = any || c.impact;
-        if (!any) return;
-        assignWithRoom(touching_, n, 0);
-        for (const RestingContact& c : contacts_)
-        {
-            ++touching_[c.body];
-            if (!c.wall()) ++touching_[c.partner];
-        }
-        int kept = 0;
-        for (int i = 0; i < n; ++i)
-        {
-            touching_[i] += walls_.deferredOf(i);
-        }
-        for (int i = 0; i < n; ++i)
-        {
-            const int first = kept;
-            for (int m = begin_[i]; m < end_[i]; ++m)
-            {
-                const RestingContact& c = contacts_[m];
-                if (c.impact && touching_[c.body] < 2 && touching_[c.partner] < 2)
-                {
-                    continue;
-                }
-                contacts_[kept++] = c;
-            }
-            begin_[i] = first;
-            end_[i] = kept;
-        }
-        contacts_.resize(kept);
     }
 
     //- Each network solved on its own; the statistics of the counted ones
